@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import pymunk
 
 from navsim import _pymunk as pm
+from navsim.control import frozen_instance
 from navsim.geometry import Pose, wrap_angle
 from navsim.specs import RobotSpec
 
@@ -72,7 +73,8 @@ def saturate(spec: RobotSpec, v: float, w: float) -> Applied:
     if s < 1.0:
         v, w = v * s, w * s
         vr, vl = wheel_speeds(v, w, spec.wheel_base)
-    return Applied(v, w, vr, vl)
+    # Applied(v, w, vr, vl) built in one step: this runs at every control period
+    return frozen_instance(Applied, {"v": v, "w": w, "vr": vr, "vl": vl})
 
 
 def limit_acceleration(spec: RobotSpec, prev: Applied, target: Applied, dt: float) -> Applied:
