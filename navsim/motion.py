@@ -17,7 +17,7 @@ External movers (:class:`navsim.specs.obstacles.ExternalMotion`) follow a
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import numpy as np
@@ -154,6 +154,18 @@ class SegmentLaw(Law):
     def hold(self, x: float, y: float, vx: float, vy: float, t: float) -> None:
         """From time ``t`` [s], move from (x, y) [m] at (vx, vy) [m/s]."""
         self.params = (float(x), float(y), float(vx), float(vy), float(t)) + (0.0,) * 3
+
+
+def hold_all(laws: Sequence[SegmentLaw], rows: np.ndarray) -> None:
+    """:meth:`SegmentLaw.hold` of every law at once: law ``i`` takes the parameters ``rows[i]``.
+
+    Args:
+        laws: the segments.
+        rows: (n, :data:`PARAMS`) float64 rows x_u, y_u, vx, vy, t_u [m, m/s, s], then zeros
+            (the kernel's parameter rows, :meth:`hold` gives the same floats).
+    """
+    for law, row in zip(laws, rows.tolist(), strict=True):
+        law.params = tuple(row)
 
 
 class ExternalDriver(Protocol):

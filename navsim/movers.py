@@ -18,7 +18,7 @@ import pymunk
 
 from navsim.errors import SpecError
 from navsim.geometry import TWO_PI
-from navsim.motion import ExternalDriver, Law, SegmentLaw
+from navsim.motion import PARAMS, ExternalDriver, Law, SegmentLaw, hold_all
 from navsim.specs import BoxObstacle, DiscObstacle, Dynamics, PolygonObstacle, ScenarioSpec
 from navsim.specs.obstacles import ExternalMotion
 
@@ -126,6 +126,9 @@ class ExternalMovers:
         self.index = [j for j, m in enumerate(driven) if m.external]
         self.rows = np.array([1 + j for j, m in enumerate(movers) if m.external])
         self.laws: list[SegmentLaw] = [driven[j].law for j in self.index]  # type: ignore[misc]
+        self._at = np.array(self.index, dtype=np.intp)  # rows of next_pos and params
+        self._cells = np.ix_(self.rows, [0, 1, 3, 4])  # x, y, vx, vy of the state's rows
+        self._segments = np.zeros((len(self.index), PARAMS))  # the new segments' parameters
 
     @classmethod
     def build(
@@ -184,7 +187,7 @@ class ExternalMovers:
         Raises:
             ValueError: when the driver returns other than (n, 2) finite velocities.
         """
-        states = state[self.rows][:, [0, 1, 3, 4]]
+        states = state[self._cells]  # a fresh array
         x, y, a, vx, vy = state[0, :5].tolist()
         robot = np.array([x, y, (a + math.pi) % TWO_PI - math.pi, vx, vy])
         n = len(self.index)
@@ -194,8 +197,10 @@ class ExternalMovers:
                 f"the external driver returned {vel.shape} velocities at t = {t:g} s, "
                 f"expected ({n}, 2) finite values [m/s]"
             )
-        for j, law, (ux, uy) in zip(self.index, self.laws, vel.tolist(), strict=True):
-            px, py = next_pos[j].tolist()  # where the last segment arrived (exact)
-            law.hold(px, py, ux, uy, t)
-            if params is not None:
-                params[j] = law.params
+        seg = self._segments  # every segment at once: x_u, y_u, vx, vy, t_u (zeros after)
+        seg[:, :2] = next_pos[self._at]  # where the last segments arrived (exact)
+        seg[:, 2:4] = vel
+        seg[:, 4] = t
+        hold_all(self.laws, seg)  # the readable path's laws
+        if params is not None:
+            params[self._at] = seg  # the compiled path's rows: the same floats

@@ -70,6 +70,12 @@ class CrowdDriver:
             self.world.add_obstacle(sim.Obstacle((x, y), r))
         for x1, y1, x2, y2 in segments:
             self.world.add_wall(core.LineSegment((x1, y1), (x2, y2)))
+        # the states handed to navground: one float32 buffer and a view per agent, kept
+        # (pybind11 copies a view's two floats at each property set)
+        self._state32 = np.zeros((len(agents), 4), dtype=np.float32)
+        self._pos32 = list(self._state32[:, :2])
+        self._vel32 = list(self._state32[:, 2:])
+        self._tolerances = self.routes.tolerances.tolist()
 
     def _add_agent(self, agent: CrowdAgent) -> sim.Agent:
         m = agent.motion
@@ -104,22 +110,21 @@ class CrowdDriver:
         fresh = self.routes.changed.copy()  # targets never given yet (all, at first)
         targets = self.routes.targets(pos)
         heading = facing(vel, targets - pos)
-        tolerances = self.routes.tolerances.tolist()
-        new = fresh | self.routes.changed
-        pos32, vel32 = pos.astype(np.float32), vel.astype(np.float32)  # navground's floats
-        for i, a in enumerate(heading.tolist()):
-            agent = self.agents[i]
-            agent.position, agent.orientation, agent.velocity = pos32[i], a, vel32[i]
-            if new[i]:  # a new waypoint: navground's target changes only then
-                agent.behavior.target = core.Target.Point(targets[i], tolerances[i])
+        np.copyto(self._state32, states[:, :4])  # navground's floats, rounded as astype
+        views = zip(self.agents, self._pos32, self._vel32, heading.tolist(), strict=True)
+        for agent, p, v, a in views:
+            agent.position, agent.orientation, agent.velocity = p, a, v
+        for i in np.flatnonzero(fresh | self.routes.changed).tolist():
+            # a new waypoint: navground's target changes only then
+            self.agents[i].behavior.target = core.Target.Point(targets[i], self._tolerances[i])
         if self.robot is not None:
             x, y, a, vx, vy = robot[:5].tolist()
             self.robot.pose = core.Pose2((x, y), a)
             self.robot.velocity = (vx, vy)
         self.world.update_dry(self.period)
         # navground.sim's agents command in their own frame (Frame.relative), always
-        rel = np.array([a.last_cmd.velocity for a in self.agents], dtype=float).reshape(-1, 2)
-        return clamp_speed(to_world(rel, heading), self.top_speeds)
+        rel = np.concatenate([a.last_cmd.velocity for a in self.agents]).astype(float)
+        return clamp_speed(to_world(rel.reshape(-1, 2), heading), self.top_speeds)
 
 
 def facing(velocity: np.ndarray, to_target: np.ndarray) -> np.ndarray:
@@ -141,7 +146,10 @@ def to_world(relative: np.ndarray, heading: np.ndarray) -> np.ndarray:
     """
     c, s = np.cos(heading), np.sin(heading)
     x, y = relative[:, 0], relative[:, 1]
-    return np.stack([c * x - s * y, s * x + c * y], axis=1)
+    out = np.empty_like(relative)
+    np.subtract(c * x, s * y, out=out[:, 0])
+    np.add(s * x, c * y, out=out[:, 1])
+    return out
 
 
 def clamp_speed(velocity: np.ndarray, top: np.ndarray) -> np.ndarray:

@@ -191,3 +191,23 @@ def test_a_driver_returning_the_wrong_shape_is_one_line():
 
     with pytest.raises(ValueError, match=r"expected \(2, 2\) finite values"):
         World.build(_spec(0.05), driver=Wrong(0.05))
+
+
+def test_hold_all_gives_the_floats_of_one_hold_per_law():
+    from navsim.motion import PARAMS, SegmentLaw, hold_all
+
+    rng = np.random.default_rng(3)
+    starts, vel, t = rng.normal(size=(5, 2)), rng.normal(size=(5, 2)), 0.37
+    one = [SegmentLaw(0.0, 0.0, 0.0, 0.0, 0.0) for _ in range(5)]
+    batch = [SegmentLaw(0.0, 0.0, 0.0, 0.0, 0.0) for _ in range(5)]
+    for law, (x, y), (vx, vy) in zip(one, starts.tolist(), vel.tolist(), strict=True):
+        law.hold(x, y, vx, vy, t)
+    rows = np.zeros((5, PARAMS))
+    rows[:, :2], rows[:, 2:4], rows[:, 4] = starts, vel, t
+    hold_all(batch, rows)
+    assert [b.params for b in batch] == [a.params for a in one]
+    assert all(type(p) is float for b in batch for p in b.params)
+    assert batch[2](1.0) == (
+        starts[2, 0] + vel[2, 0] * (1.0 - t),
+        starts[2, 1] + vel[2, 1] * (1.0 - t),
+    )
