@@ -44,6 +44,7 @@ from controllers._fuzzy_vfh_plus_guard import (
     budgets,
     guard_scores,
 )
+from controllers._fuzzy_vfh_plus_kernel import best_all_round_kernel, danger_kernel
 
 Intervals = tuple[list[float], list[float]]
 
@@ -80,6 +81,8 @@ class SteerConfig:
         leave_margin: how much closer to the goal [m] than where steering at it last stopped
             the robot must be to steer at it again (Bug2's leaving rule).
         compiled: the guard's clearances through the numba kernel (False: the twin).
+        points: ``cobs`` are scan points (radius 0): with ``compiled`` the danger intervals
+            come from :func:`~controllers._fuzzy_vfh_plus_kernel.danger_kernel`.
     """
 
     r_r: float
@@ -101,6 +104,7 @@ class SteerConfig:
     goal_slack: float
     leave_margin: float
     compiled: bool = True
+    points: bool = False
 
 
 @dataclass(frozen=True)
@@ -401,24 +405,31 @@ def _direction(  # noqa: PLR0913
     grid: float,
 ) -> tuple:
     """(phi, lo, hi, mode, (dlo, dhi, budget, n in C), (vlo, vhi)) of :func:`steer`."""
-    (clo, chi), inside = circle_danger(cobs, D, cfg.half)
-    budget = budgets(gobs, cfg.r_r, cfg.margin)
-    pairs = list(zip(clo, chi, strict=True))
-    scores: list[float] = []
     n = _steps_to(goal_dist, cfg)
-    if cfg.guard:
-        scores = guard_scores(
-            tables[0], cfg.step, n, cfg.samples, gobs, budget, cfg.r_r, cfg.compiled
-        )
-        glo, ghi = runs_below(scores, cfg.samples)
-        pairs += list(zip(glo, ghi, strict=True))
-    dlo, dhi = merge_sorted(pairs)
+    if cfg.compiled and cfg.points:  # the same steps in one kernel
+        out = danger_kernel(
+            cobs, gobs, D, cfg.half, tables[0], cfg.step, n, cfg.samples, cfg.r_r, cfg.margin,
+            cfg.guard,
+        )  # fmt: skip
+        clo, chi, inside, dlo, dhi = (out[i].tolist() for i in (0, 1, 2, 4, 5))
+        budget = out[3]
+    else:
+        (clo, chi), inside = circle_danger(cobs, D, cfg.half)
+        budget = budgets(gobs, cfg.r_r, cfg.margin)
+        pairs = list(zip(clo, chi, strict=True))
+        if cfg.guard:
+            scores = guard_scores(
+                tables[0], cfg.step, n, cfg.samples, gobs, budget, cfg.r_r, cfg.compiled
+            )
+            glo, ghi = runs_below(scores, cfg.samples)
+            pairs += list(zip(glo, ghi, strict=True))
+        dlo, dhi = merge_sorted(pairs)
     danger = (dlo, dhi, budget, len(clo))
     nan = math.nan
     band = cfg.goal_slack if cfg.keep else 0.0
     slack = -band if straight else band
     if cfg.guard and blocked:
-        phi = _best_all_round(tables, n, gobs, budget, target, grid, cfg)
+        phi = best_all_round(tables, n, gobs, budget, target, grid, cfg)
         return phi, nan, nan, 3, danger, ([], [])
     leave = straight or not goal_dist >= hit_dist - cfg.leave_margin  # Bug2's leaving rule
     if (
@@ -445,13 +456,13 @@ def _direction(  # noqa: PLR0913
     if k >= 0:
         return aims[k], vlo[k], vhi[k], 2, danger, (vlo, vhi)
     if cfg.guard:  # nothing passes: the direction the guard likes best, all round
-        phi = _best_all_round(tables, n, gobs, budget, target, grid, cfg)
+        phi = best_all_round(tables, n, gobs, budget, target, grid, cfg)
         return phi, nan, nan, 3, danger, (vlo, vhi)
     k = max(range(len(vlo)), key=lambda i: (clear[i], -i))  # the paper: the largest clearance
     return aims[k], vlo[k], vhi[k], 3, danger, (vlo, vhi)
 
 
-def _best_all_round(  # noqa: PLR0913
+def best_all_round(  # noqa: PLR0913
     tables: np.ndarray,
     n: int,
     gobs: np.ndarray,
@@ -465,6 +476,10 @@ def _best_all_round(  # noqa: PLR0913
     The directions are fixed in the world (every 2 pi / directions, offset by ``grid`` [rad]
     relative to the heading), so that turning on the spot does not move them.
     """
+    if cfg.compiled:
+        return best_all_round_kernel(
+            tables[1], cfg.step, n, gobs, budget, cfg.r_r, grid, target, cfg.goal_slack
+        )
     m_all = tables.shape[1]
     step = 2.0 * math.pi / m_all
     bearings = [

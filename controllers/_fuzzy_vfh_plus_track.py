@@ -17,8 +17,11 @@ velocity of a moving disc can be estimated without ids, from the scans alone:
    ``deadband`` count as 0 (a static disc's fitted centre moves by rounding only).
 
 Every point of a cluster carries its cluster's velocity (robot frame); points without one are
-static. :func:`track_scan` chains the steps (plain Python; no numba kernel yet). Reference: I. Kasa, "A circle
-fitting procedure and its error analysis", IEEE Trans. Instrum. Meas. 25(1):8-14, 1976.
+static. :func:`track_scan` chains the steps and :func:`circles_and_rest` gives the guard's
+obstacles; they are the readable twin of the numba kernel
+:func:`controllers._fuzzy_vfh_plus_kernel.track_scan_kernel`, which :func:`scan_obstacles`
+calls unless ``compiled=False``. Reference: I. Kasa, "A circle fitting procedure and its
+error analysis", IEEE Trans. Instrum. Meas. 25(1):8-14, 1976.
 """
 
 from __future__ import annotations
@@ -26,6 +29,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
+from controllers._fuzzy_vfh_plus_kernel import track_scan_kernel
 
 #: Columns of a track table (world frame): centre x, y [m], velocity vx, vy [m/s], radius [m].
 TRACK_COLUMNS = 5
@@ -251,3 +256,30 @@ def circles_and_rest(
         out[0, tracks.shape[0] + i] = pts[0, j]
         out[1, tracks.shape[0] + i] = pts[1, j]
     return out
+
+
+def scan_obstacles(  # noqa: PLR0913
+    r: np.ndarray,
+    geom: np.ndarray,
+    max_range: float,
+    pose: tuple[float, float, float],
+    closed: bool,
+    prev: np.ndarray,
+    dt: float,
+    shape: tuple[float, float, float, float],
+    filt: tuple[float, float, float, float],
+    compiled: bool = True,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(points, tracks, the guard's obstacles): :func:`track_scan`, :func:`circles_and_rest`.
+
+    The arguments are :func:`track_scan`'s; ``compiled``: through the numba kernel
+    :func:`~controllers._fuzzy_vfh_plus_kernel.track_scan_kernel` (bitwise equal), else
+    through the two twins.
+    """
+    if compiled:
+        return track_scan_kernel(
+            r, geom[1], geom[2], shape[0], shape[1], max_range, *pose, closed, prev, dt,
+            shape[2], shape[3], *filt,
+        )  # fmt: skip
+    pts, tracks, fitted = track_scan(r, geom, max_range, pose, closed, prev, dt, shape, filt)
+    return pts, tracks, circles_and_rest(pts, tracks, fitted, pose)

@@ -48,7 +48,7 @@ from controllers._fuzzy_vfh_common import (
 from controllers._fuzzy_vfh_intervals import TIE_BREAKS
 from controllers._fuzzy_vfh_plus_guard import arc_clearance, budgets, path_table
 from controllers._fuzzy_vfh_plus_steer import SteerConfig, steer
-from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, circles_and_rest, track_scan
+from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, scan_obstacles
 from controllers.fuzzy import SingletonFIS
 from navsim.control import Command, ControllerInfo, Observation, RangeScan
 from navsim.specs import RobotSpec
@@ -301,7 +301,7 @@ class FuzzyVFHPlus:
         geom, half = self._geometry(scan, D)
         ox, oy = scan.origin
         xyt = (pose.x, pose.y, pose.theta)
-        pts, tracks, fitted = track_scan(
+        pts, tracks, gobs = scan_obstacles(
             scan.ranges,
             geom,
             scan.max_range,
@@ -311,9 +311,9 @@ class FuzzyVFHPlus:
             dt,
             (ox, oy, *self._track_shape),
             self._track_filt,
+            p.compiled,
         )
         self._tracks = tracks
-        gobs = circles_and_rest(pts, tracks, fitted, xyt)
         if not p.velocities:
             pts[3:] = 0.0
             gobs[3:] = 0.0
@@ -349,6 +349,7 @@ class FuzzyVFHPlus:
             p.ray_to_goal, p.keep_interval,
             p.aim_margin if p.aim_goal_side else math.nan, p.guard_samples, self._step,
             self._n_steps, self._speed, p.turn_first, p.goal_slack, p.leave_margin, p.compiled,
+            p.perception == "scan",
         )  # fmt: skip
         dec = steer(
             cobs, gobs, self._tables, target, goal_dist, D, held, self._straight, cfg,
