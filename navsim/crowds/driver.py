@@ -107,14 +107,14 @@ class CrowdDriver:
             robot: (5,) x, y, theta, vx, vy of the robot [m, rad, m/s].
         """
         pos, vel = states[:, :2], states[:, 2:4]
-        fresh = self.routes.changed.copy()  # targets never given yet (all, at first)
+        fresh = self.routes.changed  # targets never given yet (all, at first); replaced
         targets = self.routes.targets(pos)
         heading = facing(vel, targets - pos)
         np.copyto(self._state32, states[:, :4])  # navground's floats, rounded as astype
         views = zip(self.agents, self._pos32, self._vel32, heading.tolist(), strict=True)
         for agent, p, v, a in views:
             agent.position, agent.orientation, agent.velocity = p, a, v
-        for i in np.flatnonzero(fresh | self.routes.changed).tolist():
+        for i in (fresh | self.routes.changed).nonzero()[0].tolist():
             # a new waypoint: navground's target changes only then
             self.agents[i].behavior.target = core.Target.Point(targets[i], self._tolerances[i])
         if self.robot is not None:
@@ -162,5 +162,8 @@ def clamp_speed(velocity: np.ndarray, top: np.ndarray) -> np.ndarray:
     [[0.6000000000000001, 0.8], [0.3, 0.4]]
     """
     speed = np.hypot(velocity[:, 0], velocity[:, 1])
-    scale = np.where(speed > top, top / np.where(speed > 0, speed, 1.0), 1.0)
+    fast = speed > top
+    if not fast.any():  # the common case: the scale would be 1.0 everywhere
+        return velocity
+    scale = np.where(fast, top / np.where(speed > 0, speed, 1.0), 1.0)
     return velocity * scale[:, None]
