@@ -29,6 +29,8 @@ TWO_PI = 2.0 * math.pi
 #: Slack [m] below an obstacle's current clearance that still counts as "not approaching"
 #: (``_fuzzy_vfh_plus_guard.SLACK``; the kernel layer cannot import it).
 SLACK = 1e-4
+#: Rounding allowance [m] of the lower bounds that let the guard skip far obstacles.
+BOUND_MARGIN = 1e-9
 #: Near-tie of the best guard score when no direction is safe [m] (as ``best_direction``).
 NEAR_TIE = 5e-4
 
@@ -251,13 +253,16 @@ def best_all_round_kernel(  # noqa: PLR0913
     spacing = TWO_PI / m_all
     scores = np.empty(m_all)
     bearings = np.empty(m_all)
+    base, seed = _bounds(obstacles, budget, r_r, n_steps * step)
     for m in range(m_all):
         b = (-math.pi + m * spacing - grid + math.pi) % TWO_PI - math.pi
         bearings[m] = b
         k = int(math.floor((b + math.pi) * m_all / TWO_PI + 0.5)) % m_all  # direction_index
         d = b - (-math.pi + k * (TWO_PI / m_all))
+        c = math.cos(d)
+        s = math.sin(d)
         scores[m] = _path_clearance(
-            table, k, step, n_steps, obstacles, budget, r_r, math.cos(d), math.sin(d)
+            table, k, step, n_steps, obstacles, budget, r_r, c, s, base, seed
         )
     top = scores[0]
     for m in range(1, m_all):
@@ -276,28 +281,78 @@ def best_all_round_kernel(  # noqa: PLR0913
     return best
 
 
+@numba.njit(cache=True, nogil=True)
+def _bounds(obstacles, budget, r_r, horizon):  # type: ignore[no-untyped-def]
+    """Per obstacle a lower bound of its clearance plus a path's reach; the least one's index.
+
+    Over t <= ``horizon`` an obstacle's centre stays within |v| t of where it is, and a path
+    point within its distance (the reach) from the robot: (clearance - budget) >= |o| -
+    |v| horizon - reach - radius - r_r - budget, less :data:`BOUND_MARGIN` for rounding.
+    """
+    n = obstacles.shape[1]
+    base = np.empty(n)
+    seed = -1
+    for j in range(n):
+        speed = math.hypot(obstacles[3, j], obstacles[4, j])
+        base[j] = (
+            math.hypot(obstacles[0, j], obstacles[1, j])
+            - speed * horizon
+            - obstacles[2, j]
+            - r_r
+            - budget[j]
+            - BOUND_MARGIN
+        )
+        if seed < 0 or base[j] < base[seed]:
+            seed = j
+    return base, seed
+
+
 @numba.njit(cache=True, nogil=True, inline="always")
-def _path_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s):  # type: ignore[no-untyped-def]
+def _path_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, base, seed):  # type: ignore[no-untyped-def]
+    """The twin's ``path_clearance`` of path ``k``, skipping obstacles that cannot be nearest.
+
+    The obstacle with the least bound (``seed``) is measured first; any other whose bound
+    exceeds that clearance is strictly farther than the least clearance, so skipping it
+    changes neither the minimum nor which obstacle gives it (the same float, bit for bit).
+    """
+    if seed < 0:
+        return math.inf
+    reach = 0.0
+    for i in range(n_steps):
+        h = math.hypot(table[k, i, 0], table[k, i, 1])
+        if h > reach:
+            reach = h
+    cut = _obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, seed)
     best = math.inf
     for j in range(obstacles.shape[1]):
-        xj = obstacles[0, j]
-        yj = obstacles[1, j]
-        vxj = obstacles[3, j]
-        vyj = obstacles[4, j]
-        low = math.inf
-        for i in range(n_steps):
-            t = (i + 1) * step
-            px = table[k, i, 0]
-            py = table[k, i, 1]
-            dx = (px * c - py * s) - (xj + vxj * t)
-            dy = (px * s + py * c) - (yj + vyj * t)
-            d2 = dx * dx + dy * dy
-            if d2 < low:
-                low = d2
-        clear = math.sqrt(low) - obstacles[2, j] - r_r - budget[j]
+        if j == seed:
+            clear = cut
+        elif base[j] - reach > cut:
+            continue
+        else:
+            clear = _obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j)
         if clear < best:
             best = clear
     return best
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j):  # type: ignore[no-untyped-def]
+    xj = obstacles[0, j]
+    yj = obstacles[1, j]
+    vxj = obstacles[3, j]
+    vyj = obstacles[4, j]
+    low = math.inf
+    for i in range(n_steps):
+        t = (i + 1) * step
+        px = table[k, i, 0]
+        py = table[k, i, 1]
+        dx = (px * c - py * s) - (xj + vxj * t)
+        dy = (px * s + py * c) - (yj + vyj * t)
+        d2 = dx * dx + dy * dy
+        if d2 < low:
+            low = d2
+    return math.sqrt(low) - obstacles[2, j] - r_r - budget[j]
 
 
 @numba.njit(cache=True, nogil=True)
@@ -348,9 +403,10 @@ def danger_kernel(  # noqa: PLR0913
     if guard:
         first = (samples - 1) // 2
         scores = np.empty(samples)
+        base, seed = _bounds(gobs, budget, r_r, n_steps * step)
         for k in range(samples):  # guard_scores
             scores[k] = _path_clearance(
-                table, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0
+                table, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0, base, seed
             )
         nd = _runs_below(scores, samples, dlo, dhi, nd)
     nd = _merge_sorted(dlo, dhi, nd)
