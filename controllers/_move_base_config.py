@@ -20,6 +20,21 @@ from its namespace (BARN sets it there: the DWA window period ``sim_period`` = 1
 ``goal_distance_bias`` and, with ``meter_scoring``, are multiplied by the costmap resolution
 (``occdist_scale`` is not); ``clear_costmap_recovery`` clears only layers named in its
 ``layer_names`` (default ``["obstacles"]``).
+
+The scoring weights are those the dynamic_reconfigure callback leaves (ros-planning/navigation,
+base_local_planner/src/trajectory_planner_ros.cpp, ``TrajectoryPlannerROS::initialize`` starts
+the server; dynamic_reconfigure's ``Server::setCallback`` calls ``reconfigureCB`` at once, which
+calls ``TrajectoryPlanner::reconfigure`` in base_local_planner/src/trajectory_planner.cpp).
+Since base_local_planner 1.16.0 (melodic; CHANGELOG "Make trajectory scoring scales
+consistent", PR #698/#763 for issue #689) ``reconfigure`` multiplies only the two distance
+biases by the resolution; 1.16.4 (PR #936) copies the deprecated ``pdist_scale``/``gdist_scale``
+to the names the server reads, and 1.17.1 (PR #1000) dropped the last scaling of
+``occdist_scale`` from ``initialize``. Kinetic's 1.15 ``reconfigure`` multiplied
+``occdist_scale`` too (0.005 per cost unit for BARN); BARN's images run melodic, later noetic.
+Keys BARN leaves unset take BaseLocalPlanner.cfg's defaults there (``acc_lim_y``, ``y_vels``:
+holonomic robots only), and BARN's values all lie within the .cfg's bounds (the server clamps).
+TrajectoryPlannerROS's own ``max_rotational_vel`` (default 1.0 rad/s) serves only
+``rotateToGoal``, which a navsim goal (no yaw) never reaches.
 """
 
 from __future__ import annotations
