@@ -30,7 +30,8 @@ consistent", PR #698/#763 for issue #689) ``reconfigure`` multiplies only the tw
 biases by the resolution; 1.16.4 (PR #936) copies the deprecated ``pdist_scale``/``gdist_scale``
 to the names the server reads, and 1.17.1 (PR #1000) dropped the last scaling of
 ``occdist_scale`` from ``initialize``. Kinetic's 1.15 ``reconfigure`` multiplied
-``occdist_scale`` too (0.005 per cost unit for BARN); BARN's images run melodic, later noetic.
+``occdist_scale`` too (0.005 per cost unit for BARN); BARN's Singularity image builds on
+``ros:melodic`` (no melodic or noetic release scales ``occdist_scale``).
 Keys BARN leaves unset take BaseLocalPlanner.cfg's defaults there (``acc_lim_y``, ``y_vels``:
 holonomic robots only), and BARN's values all lie within the .cfg's bounds (the server clamps).
 TrajectoryPlannerROS's own ``max_rotational_vel`` (default 1.0 rad/s) serves only
