@@ -9,13 +9,15 @@ algorithm modules never import each other):
   choice of how much of C is sensed (:func:`sensed_diameter`);
 * :func:`build_fis`: Table 1 as a :class:`~controllers.fuzzy.SingletonFIS`;
 * :func:`ray_geometry`: the per-ray constants of the "hit inside C" test;
+* :class:`PaperParams`: the paper's parameters, the base of both controllers' ``Params``;
 * :class:`PerceptionError`: the observation lacks what a perception mode needs.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Protocol
+from dataclasses import dataclass
+from typing import Literal, Protocol
 
 import numpy as np
 
@@ -49,6 +51,74 @@ class CircleParams(Protocol):
     circle_diameter: float | None
     sensor_range: float | None
     sense_all_of_c: bool
+
+
+@dataclass(frozen=True)
+class PaperParams:
+    """The paper's parameters, shared by fuzzy-vfh and fuzzy-vfh+ (SI units, radians).
+
+    Each controller's ``Params`` extends this; fuzzy-vfh re-declares ``tie_break`` and
+    ``sense_all_of_c`` to record them only when set, and both check ``tie_break`` against
+    ``_fuzzy_vfh_intervals.TIE_BREAKS`` (a sibling module this one cannot import).
+
+    Attributes:
+        perception: ``"scan"`` (danger intervals from range-scan hits inside C) or
+            ``"discs"`` (exact circle-circle intersection with ``obs.discs``; needs the
+            scenario's disc detector).
+        selection: ``"orientation"`` (the paper: in a danger interval, take the vacant
+            interval closest to the current heading) or ``"target"`` (VFH-style: the vacant
+            interval closest to the target bearing, in every case).
+        speed: constant linear speed v [m/s]; None: the robot's ``nominal_speed``.
+        sensor_range: s_r in eq. (2) [m]; None: the scan's ``max_range``, capped at the
+            paper's 10 cm / 2.75 cm = 3.64 robot radii (so a 30 m lidar does not make C
+            30 m wide; for the Khepera the cap is exactly its 0.10 m range).
+        circle_diameter: D_c [m]; None: r_r + s_r (eq. 2).
+        robot_radius: r_r [m]; None: the robot's circumradius.
+        width_margin: required clearance of the path along an interval's middle, in robot
+            radii [-]. A choice: the paper compares "the interval width and the robot
+            diameter"; 1 (default) adds a margin of one robot radius, 0 is the literal test.
+        mf_small: centre of NS/PS [rad] (reconstruction: pi/6).
+        mf_medium: centre of NM/PM [rad] (reconstruction: pi/3).
+        mf_large: centre of NL/PL [rad] (reconstruction: pi/2); the input saturates here.
+        mf_sigma: width of every set [rad]; None: neighbours cross at 0.5 for the spacing
+            ``mf_small`` (12.7 deg by default).
+        w_big: the PB singleton [rad/s] (NB = -PB); None: the robot's ``max_yaw_rate``.
+        w_zero: the Z singleton [rad/s].
+        tie_break: candidates equally distant from the heading (a choice; the paper is
+            silent): ``"target"`` (default: the one nearer the target, then the left one),
+            ``"left"`` or ``"right"``.
+        sense_all_of_c: a choice. False (default): D_c = r_r + s_r even where C reaches
+            beyond the sensor (the Khepera's scan and disc detector reach 10 cm from the
+            robot centre, C 12.75 cm: its outer part is never sensed and counts as vacant).
+            True: D_c is capped at the largest circle the scan sees whole (10 cm).
+    """
+
+    perception: Literal["scan", "discs"] = "scan"
+    selection: Literal["orientation", "target"] = "orientation"
+    speed: float | None = None
+    sensor_range: float | None = None
+    circle_diameter: float | None = None
+    robot_radius: float | None = None
+    width_margin: float = 1.0
+    mf_small: float = math.pi / 6
+    mf_medium: float = math.pi / 3
+    mf_large: float = math.pi / 2
+    mf_sigma: float | None = None
+    w_big: float | None = None
+    w_zero: float = 0.0
+    tie_break: Literal["target", "left", "right"] = "target"
+    sense_all_of_c: bool = False
+
+    def __post_init__(self) -> None:
+        """Reject inconsistent values of the paper's parameters."""
+        if not 0.0 < self.mf_small < self.mf_medium < self.mf_large:
+            raise ValueError("need 0 < mf_small < mf_medium < mf_large")
+        for name in ("speed", "sensor_range", "circle_diameter", "robot_radius", "mf_sigma"):
+            value = getattr(self, name)
+            if value is not None and not value > 0:
+                raise ValueError(f"{name} must be positive, got {value}")
+        if self.width_margin < 0:
+            raise ValueError(f"width_margin must be >= 0, got {self.width_margin}")
 
 
 def build_fis(p: FisParams, w_max: float) -> SingletonFIS:

@@ -28,6 +28,8 @@ import numpy as np
 
 from controllers._fuzzy_vfh_kernel import guard_path_clearances
 
+#: Speed factors the arc check tries, in order.
+ARC_SPEEDS = (1.0, 0.5, 0.0)
 #: Slack [m] below an obstacle's current clearance that still counts as "not approaching".
 SLACK = 1e-4
 
@@ -239,3 +241,37 @@ def arc_clearance(
         if c < best:
             best = c
     return best
+
+
+def arc_speed(  # noqa: PLR0913
+    speed: float,
+    w: float,
+    period: float,
+    obstacles: np.ndarray,
+    r_r: float,
+    margin: float,
+    steps: int = 4,
+) -> tuple[float, float]:
+    """The first speed of :data:`ARC_SPEEDS` whose arc keeps ``margin``, and its factor.
+
+    Each obstacle's budget is :func:`budgets` with ``margin`` [m]; the arc is driven with
+    (``speed`` * factor, ``w``) for ``period`` [s], checked at ``steps`` points
+    (:func:`arc_clearance`). None clear: the factor with the best clearance.
+
+    A disc 1.25 cm from the robot's edge: 1 cm of travel at full speed leaves 0.25 cm, less
+    than the 0.3 cm margin; half speed leaves 0.75 cm:
+
+    >>> ob = np.array([[0.06], [0.0], [0.02], [0.0], [0.0]])
+    >>> arc_speed(0.05, 0.0, 0.2, ob, 0.0275, 0.003)
+    (0.025, 0.5)
+    """
+    budget = budgets(obstacles, r_r, margin)
+    best, best_k = -math.inf, 1.0
+    for k in ARC_SPEEDS:
+        v = speed * k
+        c = arc_clearance(v, w, period, steps, obstacles, budget, r_r)
+        if c >= 0.0:
+            return v, k
+        if c > best:
+            best, best_k = c, k
+    return speed * best_k, best_k

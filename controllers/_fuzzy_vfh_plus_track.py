@@ -19,18 +19,20 @@ velocity of a moving disc can be estimated without ids, from the scans alone:
 Every point of a cluster carries its cluster's velocity (robot frame); points without one are
 static. :func:`track_scan` chains the steps and :func:`circles_and_rest` gives the guard's
 obstacles; they are the readable twin of the numba kernel
-:func:`controllers._fuzzy_vfh_plus_kernel.track_scan_kernel`, which :func:`scan_obstacles`
-calls unless ``compiled=False``. Reference: I. Kasa, "A circle fitting procedure and its
+:func:`controllers._fuzzy_vfh_plus_track_kernel.track_scan_kernel`, which
+:func:`scan_obstacles` calls unless ``compiled=False``. :func:`disc_obstacles` gives the
+same arrays from the disc detector. Reference: I. Kasa, "A circle fitting procedure and its
 error analysis", IEEE Trans. Instrum. Meas. 25(1):8-14, 1976.
 """
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
-from controllers._fuzzy_vfh_plus_kernel import track_scan_kernel
+from controllers._fuzzy_vfh_plus_track_kernel import track_scan_kernel
 
 #: Columns of a track table (world frame): centre x, y [m], velocity vx, vy [m/s], radius [m].
 TRACK_COLUMNS = 5
@@ -273,7 +275,7 @@ def scan_obstacles(  # noqa: PLR0913
     """(points, tracks, the guard's obstacles): :func:`track_scan`, :func:`circles_and_rest`.
 
     The arguments are :func:`track_scan`'s; ``compiled``: through the numba kernel
-    :func:`~controllers._fuzzy_vfh_plus_kernel.track_scan_kernel` (bitwise equal), else
+    :func:`~controllers._fuzzy_vfh_plus_track_kernel.track_scan_kernel` (bitwise equal), else
     through the two twins.
     """
     if compiled:
@@ -283,3 +285,26 @@ def scan_obstacles(  # noqa: PLR0913
         )  # fmt: skip
     pts, tracks, fitted = track_scan(r, geom, max_range, pose, closed, prev, dt, shape, filt)
     return pts, tracks, circles_and_rest(pts, tracks, fitted, pose)
+
+
+def disc_obstacles(discs: Any, pose: tuple[float, float, float], velocities: bool) -> np.ndarray:
+    """The disc detector's discs as obstacles (5, n), robot frame (x ahead) [m, m/s].
+
+    ``velocities`` False: every disc is taken as static.
+
+    >>> from types import SimpleNamespace as D
+    >>> disc_obstacles([D(x=1.0, y=2.0, radius=0.1, vx=0.5, vy=0.0)], (1.0, 1.0, math.pi / 2), True).round(12).tolist()
+    [[1.0], [0.0], [0.1], [0.0], [-0.5]]
+    """
+    x, y, th = pose
+    c, s = math.cos(th), math.sin(th)
+    out = np.zeros((5, len(discs)))
+    for j, d in enumerate(discs):
+        dx, dy = d.x - x, d.y - y
+        vx, vy = (d.vx, d.vy) if velocities else (0.0, 0.0)
+        out[0, j] = c * dx + s * dy
+        out[1, j] = -s * dx + c * dy
+        out[2, j] = d.radius
+        out[3, j] = c * vx + s * vy
+        out[4, j] = -s * vx + c * vy
+    return out

@@ -46,6 +46,7 @@ import numpy as np
 
 from controllers._fuzzy_vfh_common import (
     SENSOR_RANGE_PER_RADIUS,
+    PaperParams,
     PerceptionError,
     build_fis,
     circle_diameter,
@@ -91,70 +92,25 @@ CHOICE = {"record": "unless-default"}
 
 
 @dataclass(frozen=True)
-class Params:
-    """Parameters of :class:`FuzzyVFH` (SI units, radians).
+class Params(PaperParams):
+    """Parameters of :class:`FuzzyVFH`: the paper's (:class:`PaperParams`, SI units, radians).
+
+    ``tie_break`` and ``sense_all_of_c`` are re-declared to be recorded with the results only
+    when set (rows recorded before they existed keep their hashes).
 
     Attributes:
-        perception: ``"scan"`` (danger intervals from range-scan hits inside C) or
-            ``"discs"`` (exact circle-circle intersection with ``obs.discs``).
-        selection: ``"orientation"`` (the paper: in a danger interval, take the vacant
-            interval closest to the current heading) or ``"target"`` (VFH-style: the vacant
-            interval closest to the target bearing, in every case).
-        speed: constant linear speed v [m/s]; None: the robot's ``nominal_speed``.
-        sensor_range: s_r in eq. (2) [m]; None: the scan's ``max_range``, capped at the
-            paper's 10 cm / 2.75 cm = 3.64 robot radii (so a 30 m lidar does not make C
-            30 m wide; for the Khepera the cap is exactly its 0.10 m range).
-        circle_diameter: D_c [m]; None: r_r + s_r (eq. 2).
-        robot_radius: r_r [m]; None: the robot's circumradius.
-        width_margin: required clearance of the path along an interval's middle, in robot
-            radii [-]. A choice: the paper compares "the interval width and the robot
-            diameter"; 1 (default) adds a margin of one robot radius, 0 is the literal test.
-        mf_small: centre of NS/PS [rad] (reconstruction: pi/6).
-        mf_medium: centre of NM/PM [rad] (reconstruction: pi/3).
-        mf_large: centre of NL/PL [rad] (reconstruction: pi/2); the input saturates here.
-        mf_sigma: width of every set [rad]; None: neighbours cross at 0.5 for the spacing
-            ``mf_small`` (12.7 deg by default).
-        w_big: the PB singleton [rad/s] (NB = -PB); None: the robot's ``max_yaw_rate``.
-        w_zero: the Z singleton [rad/s].
-        tie_break: candidates equally distant from the heading (a choice; the paper is
-            silent): ``"target"`` (default: the one nearer the target, then the left one),
-            ``"left"`` or ``"right"``.
-        sense_all_of_c: a choice. False (default): D_c = r_r + s_r even where C reaches
-            beyond the sensor (the Khepera's scan and disc detector reach 10 cm from the
-            robot centre, C 12.75 cm: its outer part is never sensed and counts as vacant).
-            True: D_c is capped at the largest circle the scan sees whole (10 cm).
         compiled: ``perception="scan"`` through the numba kernel; False: through its twin
             :func:`~controllers._fuzzy_vfh_intervals.fuzzy_vfh_scan_twin` (bitwise-equal
             episodes; not recorded with the results).
     """
 
-    perception: Literal["scan", "discs"] = "scan"
-    selection: Literal["orientation", "target"] = "orientation"
-    speed: float | None = None
-    sensor_range: float | None = None
-    circle_diameter: float | None = None
-    robot_radius: float | None = None
-    width_margin: float = 1.0
-    mf_small: float = math.pi / 6
-    mf_medium: float = math.pi / 3
-    mf_large: float = math.pi / 2
-    mf_sigma: float | None = None
-    w_big: float | None = None
-    w_zero: float = 0.0
     tie_break: Literal["target", "left", "right"] = field(default="target", metadata=CHOICE)
     sense_all_of_c: bool = field(default=False, metadata=CHOICE)
     compiled: bool = field(default=True, metadata={"record": False})
 
     def __post_init__(self) -> None:
         """Reject inconsistent values."""
-        if not 0.0 < self.mf_small < self.mf_medium < self.mf_large:
-            raise ValueError("need 0 < mf_small < mf_medium < mf_large")
-        for name in ("speed", "sensor_range", "circle_diameter", "robot_radius", "mf_sigma"):
-            value = getattr(self, name)
-            if value is not None and not value > 0:
-                raise ValueError(f"{name} must be positive, got {value}")
-        if self.width_margin < 0:
-            raise ValueError(f"width_margin must be >= 0, got {self.width_margin}")
+        super().__post_init__()
         if self.tie_break not in TIE_BREAKS:
             raise ValueError(f"tie_break must be one of {TIE_BREAKS}, got {self.tie_break!r}")
 

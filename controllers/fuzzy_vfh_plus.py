@@ -34,11 +34,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 
 from controllers._fuzzy_vfh_common import (
+    PaperParams,
     PerceptionError,
     build_fis,
     circle_diameter,
@@ -46,9 +46,9 @@ from controllers._fuzzy_vfh_common import (
     relative_bearing,
 )
 from controllers._fuzzy_vfh_intervals import TIE_BREAKS
-from controllers._fuzzy_vfh_plus_guard import arc_clearance, budgets, path_table
+from controllers._fuzzy_vfh_plus_guard import arc_speed, path_table
 from controllers._fuzzy_vfh_plus_steer import SteerConfig, steer
-from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, scan_obstacles
+from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, disc_obstacles, scan_obstacles
 from controllers.fuzzy import SingletonFIS
 from navsim.control import Command, ControllerInfo, Observation, RangeScan
 from navsim.specs import RobotSpec
@@ -57,34 +57,18 @@ __all__ = ["FuzzyVFHPlus", "Params"]
 
 #: The control period assumed before two observations have been seen [s] (navsim's default).
 FIRST_PERIOD = 0.05
-#: Speed factors the arc check tries, in order.
-ARC_SPEEDS = (1.0, 0.5, 0.0)
 
 
 @dataclass(frozen=True)
-class Params:
+class Params(PaperParams):
     """Parameters of :class:`FuzzyVFHPlus` (SI units, radians).
 
-    The paper's parameters are fuzzy-vfh's (``perception``, ``speed``, ``sensor_range``,
-    ``circle_diameter``, ``robot_radius``, ``width_margin``, ``mf_*``, ``w_big``, ``w_zero``,
-    ``tie_break``, ``sense_all_of_c``; see :class:`controllers.fuzzy_vfh.Params`). The fixes
-    are switches (True: on), each with its own values.
+    The paper's parameters are fuzzy-vfh's, with the same defaults (:class:`PaperParams`:
+    ``perception``, ``selection``, ``speed``, ``sensor_range``, ``circle_diameter``,
+    ``robot_radius``, ``width_margin``, ``mf_*``, ``w_big``, ``w_zero``, ``tie_break``,
+    ``sense_all_of_c``). The fixes are switches (True: on), each with its own values.
 
     Attributes:
-        perception: ``"scan"`` or ``"discs"`` (needs the scenario's disc detector).
-        speed: constant linear speed v [m/s]; None: the robot's ``nominal_speed``.
-        sensor_range: s_r [m]; None: the scan's range, capped at 3.64 r_r.
-        circle_diameter: D_c [m]; None: r_r + s_r.
-        robot_radius: r_r [m]; None: the robot's circumradius.
-        width_margin: the size test's clearance of a middle ray, in robot radii [-].
-        mf_small: centre of NS/PS [rad].
-        mf_medium: centre of NM/PM [rad].
-        mf_large: centre of NL/PL [rad].
-        mf_sigma: width of every set [rad]; None: neighbours cross at 0.5.
-        w_big: the PB singleton [rad/s]; None: the robot's ``max_yaw_rate``.
-        w_zero: the Z singleton [rad/s].
-        tie_break: ``"target"``, ``"left"`` or ``"right"`` (as fuzzy-vfh).
-        sense_all_of_c: cap D_c at the largest circle the scan sees whole.
         guard: the 360 deg proximity guard.
         guard_margin: clearance the guard requires [m]; None: 0.1 r_r.
         guard_horizon: how far ahead the guard predicts [s].
@@ -124,21 +108,6 @@ class Params:
             twin (bitwise-equal episodes; not recorded). The rest is plain Python.
     """
 
-    perception: Literal["scan", "discs"] = "scan"
-    selection: Literal["orientation", "target"] = "orientation"
-    speed: float | None = None
-    sensor_range: float | None = None
-    circle_diameter: float | None = None
-    robot_radius: float | None = None
-    width_margin: float = 1.0
-    mf_small: float = math.pi / 6
-    mf_medium: float = math.pi / 3
-    mf_large: float = math.pi / 2
-    mf_sigma: float | None = None
-    w_big: float | None = None
-    w_zero: float = 0.0
-    tie_break: Literal["target", "left", "right"] = "target"
-    sense_all_of_c: bool = False
     guard: bool = True
     guard_margin: float | None = None
     guard_horizon: float = 1.5
@@ -173,18 +142,16 @@ class Params:
 
     def __post_init__(self) -> None:
         """Reject inconsistent values."""
-        if not 0.0 < self.mf_small < self.mf_medium < self.mf_large:
-            raise ValueError("need 0 < mf_small < mf_medium < mf_large")
+        super().__post_init__()
         positive = (
-            "speed sensor_range circle_diameter robot_radius mf_sigma guard_horizon guard_step "
-            "yaw_rate_limit yaw_accel_limit control_period track_gap track_max_radius "
-            "track_tolerance track_gate"
+            "guard_horizon guard_step yaw_rate_limit yaw_accel_limit control_period track_gap "
+            "track_max_radius track_tolerance track_gate"
         ).split()
         for name in positive:
             value = getattr(self, name)
             if value is not None and not value > 0:
                 raise ValueError(f"{name} must be positive, got {value}")
-        for name in ("width_margin", "guard_margin", "arc_margin", "c_hysteresis_ratio"):
+        for name in ("guard_margin", "arc_margin", "c_hysteresis_ratio"):
             value = getattr(self, name)
             if value is not None and value < 0:
                 raise ValueError(f"{name} must be >= 0, got {value}")
@@ -284,16 +251,7 @@ class FuzzyVFHPlus:
                     "fuzzy-vfh+ perception='discs' needs obs.discs, but the scenario declares "
                     "no disc_detector (add one to the scenario, or use perception=scan)"
                 )
-            c, s = math.cos(pose.theta), math.sin(pose.theta)
-            out = np.zeros((5, len(obs.discs)))
-            for j, d in enumerate(obs.discs):
-                dx, dy = d.x - pose.x, d.y - pose.y
-                vx, vy = (d.vx, d.vy) if p.velocities else (0.0, 0.0)
-                out[0, j] = c * dx + s * dy
-                out[1, j] = -s * dx + c * dy
-                out[2, j] = d.radius
-                out[3, j] = c * vx + s * vy
-                out[4, j] = -s * vx + c * vy
+            out = disc_obstacles(obs.discs, (pose.x, pose.y, pose.theta), p.velocities)
             return out, out, 0.0
         scan = obs.scan
         if scan is None:
@@ -406,16 +364,7 @@ class FuzzyVFHPlus:
         """The speed [m/s] (and its factor) whose arc over the control period is clear."""
         if not self.params.arc_check or obstacles.shape[1] == 0:
             return self._speed, 1.0
-        budget = budgets(obstacles, self._r_r, self._arc_margin)
-        best, best_k = -math.inf, 1.0
-        for k in ARC_SPEEDS:
-            v = self._speed * k
-            c = arc_clearance(v, w, period, 4, obstacles, budget, self._r_r)
-            if c >= 0.0:
-                return v, k
-            if c > best:
-                best, best_k = c, k
-        return self._speed * best_k, best_k
+        return arc_speed(self._speed, w, period, obstacles, self._r_r, self._arc_margin)
 
     def overlay(self) -> list:
         """Circle C, danger/vacant/chosen intervals as wedges and alpha_d as an arrow."""

@@ -1,4 +1,4 @@
-"""fuzzy-vfh+'s scan-mode kernels (``controllers/_fuzzy_vfh_plus_kernel.py``) equal their twins.
+"""fuzzy-vfh+'s scan-mode kernels (``controllers/_fuzzy_vfh_plus_*kernel.py``) equal their twins.
 
 Bit for bit, on hypothesis-generated scans (runs of hits shaped like obstacles, across the
 seam of the 360 deg scan), poses, previous tracks and obstacles: ``track_scan_kernel``
