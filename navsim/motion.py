@@ -178,7 +178,9 @@ class ExternalDriver(Protocol):
 
     period: float
 
-    def update(self, t: float, states: np.ndarray, robot: np.ndarray) -> np.ndarray:
+    def update(
+        self, t: float, states: np.ndarray, robot: np.ndarray, others: np.ndarray
+    ) -> np.ndarray:
         """The velocities [m/s] to hold until the next update, shape (n, 2).
 
         Args:
@@ -187,6 +189,8 @@ class ExternalDriver(Protocol):
                 (a fresh array, the driver may keep it).
             robot: (5,) x, y, theta, vx, vy of the robot [m, rad, m/s] (theta wrapped to
                 [-pi, pi)).
+            others: (m, 4) x, y, vx, vy of the world's other moving obstacles (on motion
+                laws, or pushable), in spec order [m, m/s] (a fresh array; (0, 4) if none).
         """
         ...
 

@@ -128,6 +128,8 @@ class ExternalMovers:
         self.laws: list[SegmentLaw] = [driven[j].law for j in self.index]  # type: ignore[misc]
         self._at = np.array(self.index, dtype=np.intp)  # rows of next_pos and params
         self._cells = np.ix_(self.rows, [0, 1, 3, 4])  # x, y, vx, vy of the state's rows
+        others = [1 + j for j, m in enumerate(movers) if not m.external]
+        self._other_cells = np.ix_(np.array(others, dtype=np.intp), [0, 1, 3, 4])
         self._segments = np.zeros((len(self.index), PARAMS))  # the new segments' parameters
 
     @classmethod
@@ -178,6 +180,9 @@ class ExternalMovers:
     ) -> None:
         """Ask the driver at time ``t`` [s] and start every mover's new segment.
 
+        The driver is given the external movers' states, the robot's and those of every
+        other moving obstacle (``ExternalDriver.update``).
+
         Args:
             t: the time of the update [s].
             state: the world's state (robot row 0, movers after).
@@ -191,7 +196,8 @@ class ExternalMovers:
         x, y, a, vx, vy = state[0, :5].tolist()
         robot = np.array([x, y, (a + math.pi) % TWO_PI - math.pi, vx, vy])
         n = len(self.index)
-        vel = np.asarray(self.driver.update(t, states, robot), dtype=float)
+        others = state[self._other_cells]  # the other moving obstacles, (0, 4) if none
+        vel = np.asarray(self.driver.update(t, states, robot, others), dtype=float)
         if vel.shape != (n, 2) or not np.isfinite(vel).all():
             raise ValueError(
                 f"the external driver returned {vel.shape} velocities at t = {t:g} s, "

@@ -15,7 +15,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from navsim.crowds.route import Routes, noisy_route
-from navsim.crowds.scene import CrowdAgent, crowd_agents, crowd_problem, static_geometry
+from navsim.crowds.scene import (
+    CrowdAgent,
+    crowd_agents,
+    crowd_problem,
+    other_movers,
+    static_geometry,
+)
 from navsim.errors import SpecError
 from navsim.specs import ScenarioSpec
 
@@ -66,6 +72,7 @@ def make_driver(spec: ScenarioSpec, rng: np.random.Generator) -> CrowdDriver:
         segments,
         robot_radius=spec.robot.circumradius,
         seed=int(rng.integers(0, 2**31 - 1)),
+        movers=other_movers(spec),
     )
 
 
@@ -92,6 +99,7 @@ __all__ = [
     "crowd_problem",
     "make_driver",
     "navground_available",
+    "other_movers",
     "static_geometry",
     "with_route_noise",
 ]

@@ -8,7 +8,9 @@ the driver's velocity v is held, and a position at time t is the closed form
 for a crowd of kinematic agents that cannot see the robot, the robot's episode and this run
 give the same agent tracks (``tests/crowds/test_social_episode.py`` checks it): whatever
 differs in a visible crowd is the robot's doing. The agents are not pushed by anyone here,
-so for dynamic agents the baseline is the crowd's own plan, not its pushed motion.
+so for dynamic agents the baseline is the crowd's own plan, not its pushed motion. The other
+moving obstacles the agents see follow their laws as the world moves kinematic bodies
+(:func:`law_states`); a pushable one stands at its start.
 """
 
 from __future__ import annotations
@@ -18,8 +20,10 @@ import dataclasses
 import numpy as np
 
 from navsim.crowds.scene import crowd_agents
-from navsim.specs import DiscObstacle, ScenarioSpec
+from navsim.motion import Law, make_law
+from navsim.specs import DiscObstacle, ScenarioSpec, WallObstacle, is_moving
 from navsim.specs.crowd import AgentMotion
+from navsim.specs.obstacles import ExternalMotion
 
 
 def without_robot(spec: ScenarioSpec) -> ScenarioSpec:
@@ -60,13 +64,51 @@ def crowd_alone(
     seg_p, seg_v, seg_t = start.copy(), np.zeros_like(start), 0.0
     out = np.empty((k_end + 1, len(agents), 2))
     robot = np.zeros(5)
+    laws = other_laws(spec)
     for step in range(k_end * control_steps + 1):
         t = step * h
         if step % period_steps == 0:  # an update: the new segment starts where the old ended
             seg_p = seg_p + seg_v * (t - seg_t)
             states = np.hstack((seg_p, seg_v))
-            seg_v, seg_t = np.asarray(driver.update(t, states, robot), dtype=float), t
+            others = law_states(laws, step, h)
+            seg_v = np.asarray(driver.update(t, states, robot, others), dtype=float)
+            seg_t = t
         if step % control_steps == 0:
             out[step // control_steps] = seg_p + seg_v * (t - seg_t)
     times = np.arange(k_end + 1) * spec.limits.control_dt
     return times, out
+
+
+def other_laws(spec: ScenarioSpec) -> list[tuple[Law | None, float, float]]:
+    """(law or None, x, y) of every moving obstacle that is no external mover, in spec order."""
+    out: list[tuple[Law | None, float, float]] = []
+    for ob in spec.obstacles:
+        motion = getattr(ob, "motion", None)
+        if isinstance(ob, WallObstacle) or not is_moving(ob) or isinstance(motion, ExternalMotion):
+            continue
+        law = None if motion is None else make_law(motion, ob.x, ob.y, ob.bounding_radius, "")
+        out.append((law, ob.x, ob.y))
+    return out
+
+
+def law_states(laws: list[tuple[Law | None, float, float]], step: int, h: float) -> np.ndarray:
+    """(m, 4) x, y, vx, vy [m, m/s] the world reads for kinematic law bodies after ``step``.
+
+    As :meth:`navsim.world.World.step_physics` moves them: at each step the body is put at
+    the law's position and given the chord velocity to the next, which pymunk integrates;
+    at step 0, the law's start and its first chord velocity. A body without law stands.
+
+    >>> from navsim.motion import ConstantLaw
+    >>> law_states([(ConstantLaw(0.0, 0.0, 0.5, 0.0), 0.0, 0.0)], 2, 0.1).round(12).tolist()
+    [[0.1, 0.0, 0.5, 0.0]]
+    """
+    out = np.zeros((len(laws), 4))
+    for i, (law, x, y) in enumerate(laws):
+        if law is None:
+            out[i, :2] = x, y
+            continue
+        k = max(step - 1, 0)
+        (x0, y0), (x1, y1) = law(k * h), law((k + 1) * h)
+        vx, vy = (x1 - x0) / h, (y1 - y0) / h
+        out[i] = (x0, y0, vx, vy) if step == 0 else (x0 + vx * h, y0 + vy * h, vx, vy)
+    return out

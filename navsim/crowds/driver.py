@@ -9,8 +9,9 @@ world applies them to the agents' pymunk bodies, so every contact stays a pymunk
 Why a navground world rather than one behaviour per agent called from Python: the world
 senses in C++ (measured by ``benchmarks/perf/crowds.py``: about four times cheaper for 20
 ORCA agents than building neighbour lists in Python). It is deterministic: agents are added
-in spec order (the robot last), navground computes in float32 in that order, its random
-generator is seeded from the driver's ``rng`` and no behaviour used here draws from it.
+in spec order (then the robot, then the other moving obstacles as bare agents), navground
+computes in float32 in that order, its random generator is seeded from the driver's ``rng``
+and no behaviour used here draws from it.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from navsim.crowds.route import Routes
 from navsim.crowds.scene import CrowdAgent
 
 _STILL = 1e-6  # [m/s] below this an agent faces its target rather than its velocity
+NO_MOVERS, NO_OTHERS = np.zeros(0), np.zeros((0, 4))  # no other moving obstacles
 
 
 class CrowdDriver:
@@ -35,6 +37,8 @@ class CrowdDriver:
         segments: static line segments (k, 4) x1, y1, x2, y2 [m].
         robot_radius: the radius of the disc the agents see for the robot [m].
         seed: the seed of navground's random generator.
+        movers: the radii [m] (m,) of the world's other moving obstacles (``others`` of
+            :meth:`update`), seen as bare agents.
 
     Attributes:
         period: the update period [s] (the agents' common ``period``).
@@ -48,6 +52,7 @@ class CrowdDriver:
         segments: np.ndarray,
         robot_radius: float,
         seed: int,
+        movers: np.ndarray = NO_MOVERS,
     ) -> None:
         if not agents:
             raise ValueError("a crowd needs at least one agent")
@@ -66,6 +71,10 @@ class CrowdDriver:
         if self.robot_visible:  # a bare agent (no behaviour): navsim sets its state
             self.robot = sim.Agent(radius=robot_radius, id=len(agents))
             self.world.add_agent(self.robot)
+        self.movers = []  # after the robot: a crowd without them is as it was
+        for r in np.asarray(movers, dtype=float).tolist():
+            self.movers.append(sim.Agent(radius=r, id=len(self.world.agents)))
+            self.world.add_agent(self.movers[-1])
         for x, y, r in discs:
             self.world.add_obstacle(sim.Obstacle((x, y), r))
         for x1, y1, x2, y2 in segments:
@@ -98,13 +107,20 @@ class CrowdDriver:
         self.world.add_agent(out)
         return out
 
-    def update(self, t: float, states: np.ndarray, robot: np.ndarray) -> np.ndarray:
+    def update(
+        self, t: float, states: np.ndarray, robot: np.ndarray, others: np.ndarray = NO_OTHERS
+    ) -> np.ndarray:
         """The agents' velocities [m/s] (n, 2) to hold for the next ``period``.
 
         Args:
             t: the time [s] (navground's clock is advanced by ``period`` per update instead).
             states: (n, 4) x, y, vx, vy of the agents [m, m/s].
             robot: (5,) x, y, theta, vx, vy of the robot [m, rad, m/s].
+            others: (m, 4) x, y, vx, vy of the other moving obstacles [m, m/s], one row per
+                radius of ``movers``.
+
+        Raises:
+            ValueError: ``others`` has not one row per mover.
         """
         pos, vel = states[:, :2], states[:, 2:4]
         fresh = self.routes.changed  # targets never given yet (all, at first); replaced
@@ -121,6 +137,10 @@ class CrowdDriver:
             x, y, a, vx, vy = robot[:5].tolist()
             self.robot.pose = core.Pose2((x, y), a)
             self.robot.velocity = (vx, vy)
+        if len(others) != len(self.movers):
+            raise ValueError(f"{len(others)} other movers' states for {len(self.movers)} movers")
+        for mover, (x, y, vx, vy) in zip(self.movers, others.tolist(), strict=True):
+            mover.position, mover.velocity = (x, y), (vx, vy)
         self.world.update_dry(self.period)
         # navground.sim's agents command in their own frame (Frame.relative), always
         rel = np.concatenate([a.last_cmd.velocity for a in self.agents]).astype(float)

@@ -6,9 +6,9 @@ movers. :func:`static_geometry` turns every static obstacle and the arena's wall
 discs and line segments navground's agents avoid. :func:`crowd_problem` is the scenario-wide
 check the parser runs: one update period and one robot visibility for the whole crowd.
 
-Moving obstacles on exact motion laws are not perceived by the agents (the driver receives
-the external movers' states only); a crowd walks among static obstacles, other agents and the
-robot.
+:func:`other_movers` lists the radii of the other moving obstacles (on exact motion laws,
+or pushable): the agents see each as a disc of its bounding radius that walks without
+avoiding anyone (a bare navground agent), its state given at every update.
 """
 
 from __future__ import annotations
@@ -146,3 +146,19 @@ def _wall_segments(wall: WallObstacle) -> list[tuple[float, float, float, float]
         [(x1 - nx, y1 - ny), (x2 - nx, y2 - ny), (x2 + nx, y2 + ny), (x1 + nx, y1 + ny)]
     )
     return _ring(corners)
+
+
+def other_movers(spec: ScenarioSpec) -> np.ndarray:
+    """The bounding radii [m] (m,) of the moving obstacles that are not external movers.
+
+    In spec order, the order of the world's movers (and of ``others`` in
+    :meth:`navsim.motion.ExternalDriver.update`).
+    """
+    radii = [
+        ob.bounding_radius
+        for ob in spec.obstacles
+        if not isinstance(ob, WallObstacle)
+        and is_moving(ob)
+        and not isinstance(getattr(ob, "motion", None), ExternalMotion)
+    ]
+    return np.array(radii, dtype=float)

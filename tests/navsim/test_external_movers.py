@@ -41,7 +41,9 @@ class StepDriver:
     def velocity(k: int, i: int) -> tuple[float, float]:
         return 0.01 * (k + 1) * (i + 1), 0.02 * (-1) ** k
 
-    def update(self, t: float, states: np.ndarray, robot: np.ndarray) -> np.ndarray:
+    def update(
+        self, t: float, states: np.ndarray, robot: np.ndarray, others: np.ndarray
+    ) -> np.ndarray:
         k = len(self.calls)
         self.calls.append((t, states.tolist(), robot.tolist()))
         return np.array([self.velocity(k, i) for i in range(len(states))])
@@ -186,7 +188,7 @@ def test_a_box_with_an_external_motion_is_one_line():
 
 def test_a_driver_returning_the_wrong_shape_is_one_line():
     class Wrong(StepDriver):
-        def update(self, t, states, robot):  # type: ignore[no-untyped-def]
+        def update(self, t, states, robot, others):  # type: ignore[no-untyped-def]
             return np.zeros((len(states), 3))
 
     with pytest.raises(ValueError, match=r"expected \(2, 2\) finite values"):
