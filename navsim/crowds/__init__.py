@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from navsim.crowds.placement import circle_crossing, square_crossing
 from navsim.crowds.route import Routes, noisy_route
 from navsim.crowds.scene import (
     CrowdAgent,
@@ -95,11 +96,13 @@ __all__ = [
     "MISSING",
     "CrowdAgent",
     "Routes",
+    "circle_crossing",
     "crowd_agents",
     "crowd_problem",
     "make_driver",
     "navground_available",
     "other_movers",
+    "square_crossing",
     "static_geometry",
     "with_route_noise",
 ]
