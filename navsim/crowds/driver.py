@@ -16,11 +16,13 @@ and no behaviour used here draws from it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 from navground import core, sim
 
+from navsim.crowds._kernel import facing_kernel, world_velocity_kernel
 from navsim.crowds.route import Routes
 from navsim.crowds.scene import CrowdAgent
 
@@ -39,6 +41,9 @@ class CrowdDriver:
         seed: the seed of navground's random generator.
         movers: the radii [m] (m,) of the world's other moving obstacles (``others`` of
             :meth:`update`), seen as bare agents.
+        compiled: the arithmetic around navground in :mod:`navsim.crowds._kernel` (False:
+            its readable twins :func:`facing`, :func:`to_world` and :func:`clamp_speed`,
+            bitwise the same).
 
     Attributes:
         period: the update period [s] (the agents' common ``period``).
@@ -53,7 +58,9 @@ class CrowdDriver:
         robot_radius: float,
         seed: int,
         movers: np.ndarray = NO_MOVERS,
+        compiled: bool = True,
     ) -> None:
+        self.compiled = compiled
         if not agents:
             raise ValueError("a crowd needs at least one agent")
         self.period = agents[0].motion.period
@@ -125,7 +132,10 @@ class CrowdDriver:
         pos, vel = states[:, :2], states[:, 2:4]
         fresh = self.routes.changed  # targets never given yet (all, at first); replaced
         targets = self.routes.targets(pos)
-        heading = facing(vel, targets - pos)
+        if self.compiled:
+            heading = facing_kernel(vel, targets - pos, _STILL)
+        else:
+            heading = facing(vel, targets - pos)
         np.copyto(self._state32, states[:, :4])  # navground's floats, rounded as astype
         views = zip(self.agents, self._pos32, self._vel32, heading.tolist(), strict=True)
         for agent, p, v, a in views:
@@ -144,7 +154,10 @@ class CrowdDriver:
         self.world.update_dry(self.period)
         # navground.sim's agents command in their own frame (Frame.relative), always
         rel = np.concatenate([a.last_cmd.velocity for a in self.agents]).astype(float)
-        return clamp_speed(to_world(rel.reshape(-1, 2), heading), self.top_speeds)
+        rel = rel.reshape(-1, 2)
+        if self.compiled:
+            return world_velocity_kernel(rel, heading, self.top_speeds)
+        return clamp_speed(to_world(rel, heading), self.top_speeds)
 
 
 def facing(velocity: np.ndarray, to_target: np.ndarray) -> np.ndarray:
@@ -155,7 +168,8 @@ def facing(velocity: np.ndarray, to_target: np.ndarray) -> np.ndarray:
     """
     moving = np.hypot(velocity[:, 0], velocity[:, 1]) > _STILL
     d = np.where(moving[:, None], velocity, to_target)
-    return np.arctan2(d[:, 1], d[:, 0])
+    # math.atan2 per element: the C library's, as the kernel's (numpy's may be SIMD)
+    return np.array([math.atan2(y, x) for x, y in d.tolist()], dtype=float)
 
 
 def to_world(relative: np.ndarray, heading: np.ndarray) -> np.ndarray:
@@ -164,7 +178,8 @@ def to_world(relative: np.ndarray, heading: np.ndarray) -> np.ndarray:
     >>> to_world(np.array([[1.0, 0.0]]), np.array([np.pi / 2])).round(12).tolist()
     [[0.0, 1.0]]
     """
-    c, s = np.cos(heading), np.sin(heading)
+    a = heading.tolist()  # math per element: the C library's, as the kernel's
+    c, s = np.array([math.cos(u) for u in a]), np.array([math.sin(u) for u in a])
     x, y = relative[:, 0], relative[:, 1]
     out = np.empty_like(relative)
     np.subtract(c * x, s * y, out=out[:, 0])
