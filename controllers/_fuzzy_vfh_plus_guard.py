@@ -74,6 +74,45 @@ def path_table(  # noqa: PLR0913
     return table
 
 
+def yield_factors(speed: float) -> tuple[float, ...]:
+    """The speed factors ``yield_to_movers`` tries, in order: ``speed``, then waiting.
+
+    >>> yield_factors(0.5), yield_factors(0.0)
+    ((0.5, 0.0), (0.0,))
+    """
+    return (speed, 0.0) if speed > 0.0 else (0.0,)
+
+
+def guard_tables(  # noqa: PLR0913
+    step: float,
+    n_dirs: int,
+    n_steps: int,
+    speed: float,
+    yaw_law: Callable[[float, float], float],
+    turn_first: float,
+    factors: tuple[float, ...] = (),
+    slow_steps: int = 0,
+) -> tuple[np.ndarray, tuple[tuple[float, np.ndarray], ...]]:
+    """The guard's :func:`path_table` pair, and one per slower speed ``factor``.
+
+    Returns (tables (2, n_dirs, n_steps, 2): driving on, and turning on the spot first
+    by ``turn_first`` [rad]; ((factor, tables at ``factor * speed`` over ``slow_steps``
+    steps, default ``n_steps``), ...), each pair the driving-on table twice, as only that
+    one is read when steering at the goal).
+    """
+    tables = np.stack(
+        [
+            path_table(step, n_dirs, n_steps, speed, yaw_law),
+            path_table(step, n_dirs, n_steps, speed, yaw_law, turn_first),
+        ]
+    )
+    slow = []
+    for k in factors:
+        path = path_table(step, n_dirs, slow_steps or n_steps, k * speed, yaw_law)
+        slow.append((k, np.stack([path, path])))
+    return tables, tuple(slow)
+
+
 def budgets(obstacles: np.ndarray, r_r: float, margin: float) -> np.ndarray:
     """Per obstacle, the least clearance [m] a motion may reach: min(margin, now - SLACK).
 

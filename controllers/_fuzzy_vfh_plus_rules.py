@@ -97,12 +97,13 @@ class Decision:
     hi: float
     mode: int  # 0: at the goal, nothing in the way; 1: at the goal, path clear; 2: an
     #            interval; 3: no interval passes, the best guard direction; 4: the
-    #            direction held from before
+    #            direction held from before; 5: at the goal, slowed to ``speed``
     n_danger: int  # merged danger intervals in C
     engaged: bool  # something meets C (the hysteresis state)
     turn_first: bool  # phi is safe only after turning on the spot
     danger: Intervals  # all danger intervals (C and guard), merged
     vacant: Intervals  # the candidates
+    speed: float = 1.0  # factor of the speed (below 1: yielding to a moving obstacle, mode 5)
 
 
 def circle_danger(cobs: np.ndarray, D: float, half: float) -> tuple[Intervals, list[int]]:

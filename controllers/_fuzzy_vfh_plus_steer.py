@@ -51,7 +51,9 @@ from controllers._fuzzy_vfh_plus_rules import (
     segment_clearance,
 )
 
-__all__ = ["Decision", "SteerConfig", "steer"]
+__all__ = ["Decision", "SteerConfig", "Yields", "steer"]
+#: (speed factor, its path tables (2, directions, steps, 2)) pairs of ``yield_to_movers``.
+Yields = tuple[tuple[float, np.ndarray], ...]
 
 
 def goal_is_clear(
@@ -62,29 +64,56 @@ def goal_is_clear(
     tables: np.ndarray,
     cfg: SteerConfig,
     slack: float = 0.0,
+    factor: float = 1.0,
 ) -> bool:
     """The straight path to the goal keeps r_r + each budget, and the predicted path the guard.
 
-    The segment stops at the goal; the predicted path (driving on toward the target) stops
-    when the goal would be reached.
-    Both must clear by ``slack`` [m] more (the hysteresis on steering at the goal).
+    The segment stops at the goal; the predicted path (driving on toward the target at
+    ``factor`` times the speed, the paths of ``tables``) stops when the goal would be
+    reached. Both must clear by ``slack`` [m] more (the hysteresis on steering at the goal).
+    Slowed (``factor`` < 1) the segment counts the static obstacles only: a moving one
+    on it now is left to the guard's prediction (it may have crossed before the robot
+    gets there).
     """
-    idx = list(range(gobs.shape[1]))
+    if factor < 1.0:
+        idx = [j for j in range(gobs.shape[1]) if gobs[3, j] == 0.0 and gobs[4, j] == 0.0]
+    else:
+        idx = list(range(gobs.shape[1]))
     if segment_clearance(target, gobs, idx, goal_dist, budget) < cfg.r_r + slack:
         return False
     if not cfg.guard:
         return True
-    n = _steps_to(goal_dist, cfg)
+    n = _steps_to(goal_dist, cfg, factor, tables.shape[2])
     a, _ = bearing_scores(tables, target, cfg.step, n, gobs, budget, cfg.r_r, cfg.compiled)
     return a >= slack
 
 
-def _steps_to(goal_dist: float, cfg: SteerConfig) -> int:
-    """Predicted points worth checking: none past the instant the goal would be reached."""
-    if not cfg.speed > 0.0:
-        return cfg.n_steps
-    n = int(math.ceil(goal_dist / (cfg.speed * cfg.step)))
-    return n if n < cfg.n_steps else cfg.n_steps
+def _movers_block(  # noqa: PLR0913
+    target: float,
+    goal_dist: float,
+    gobs: np.ndarray,
+    budget: np.ndarray,
+    tables: np.ndarray,
+    cfg: SteerConfig,
+    slack: float,
+) -> bool:
+    """Steering at the goal at full speed would pass the static obstacles: movers block it."""
+    static = (gobs[3] == 0.0) & (gobs[4] == 0.0)
+    if static.all():
+        return False
+    return goal_is_clear(target, goal_dist, gobs[:, static], budget[static], tables, cfg, slack)
+
+
+def _steps_to(goal_dist: float, cfg: SteerConfig, factor: float = 1.0, most: int = 0) -> int:
+    """Predicted points worth checking: none past the instant the goal would be reached.
+
+    At ``factor`` times the speed, at most ``most`` points (0: ``cfg.n_steps``).
+    """
+    most = most or cfg.n_steps
+    if not cfg.speed * factor > 0.0:
+        return most
+    n = int(math.ceil(goal_dist / (cfg.speed * factor * cfg.step)))
+    return n if n < most else most
 
 
 def turn_first(
@@ -109,6 +138,7 @@ def steer(  # noqa: PLR0913
     spot: bool = False,
     hit_dist: float = math.nan,
     grid: float = 0.0,
+    yields: Yields = (),
 ) -> Decision:
     """The desired direction (see the module docstring).
 
@@ -136,10 +166,14 @@ def steer(  # noqa: PLR0913
             not swing between the goal and the same obstacles.
         grid: the heading modulo the table's direction step [rad]: the directions tried all
             round are fixed in the world.
+        yields: (speed factor, its tables) pairs, tried in order when steering at the goal
+            fails the guard at full speed (``yield_to_movers``): the first factor whose
+            predicted path toward the goal passes is taken (mode 5, ``Decision.speed``), so
+            the robot lets a crossing obstacle pass instead of swerving round it.
     """
-    phi, lo, hi, mode, danger, vacant = _direction(
+    phi, lo, hi, mode, danger, vacant, speed = _direction(
         cobs, gobs, tables, target, goal_dist, D, committed, straight, cfg, blocked, spot, hit_dist,
-        grid,
+        grid, yields,
     )  # fmt: skip
     budget = danger[2]
     if mode == 3 and cfg.guard or mode == 4 and spot:
@@ -147,7 +181,7 @@ def steer(  # noqa: PLR0913
     else:
         first = cfg.guard and turn_first(phi, gobs, budget, tables, cfg)
     nd = danger[3]
-    return Decision(phi, lo, hi, mode, nd, nd > 0, first, danger[:2], vacant)
+    return Decision(phi, lo, hi, mode, nd, nd > 0, first, danger[:2], vacant, speed)
 
 
 def still_valid(  # noqa: PLR0913
@@ -191,8 +225,9 @@ def _direction(  # noqa: PLR0913
     spot: bool,
     hit_dist: float,
     grid: float,
+    yields: Yields,
 ) -> tuple:
-    """(phi, lo, hi, mode, (dlo, dhi, budget, n in C), (vlo, vhi)) of :func:`steer`."""
+    """(phi, lo, hi, mode, (dlo, dhi, budget, n in C), (vlo, vhi), speed factor): :func:`steer`."""
     n = _steps_to(goal_dist, cfg)
     if cfg.compiled and cfg.points:  # the same steps in one kernel
         out = danger_kernel(
@@ -218,21 +253,30 @@ def _direction(  # noqa: PLR0913
     slack = -band if straight else band
     if cfg.guard and blocked:
         phi = best_all_round(tables, n, gobs, budget, target, grid, cfg)
-        return phi, nan, nan, 3, danger, ([], [])
+        return phi, nan, nan, 3, danger, ([], []), 1.0
     leave = straight or not goal_dist >= hit_dist - cfg.leave_margin  # Bug2's leaving rule
     if (
         cfg.go_straight
         and leave
         and goal_is_clear(target, goal_dist, gobs, budget, tables, cfg, slack)
     ):
-        return target, nan, nan, 1, danger, ([], [])
+        return target, nan, nan, 1, danger, ([], []), 1.0
+    if (
+        cfg.go_straight
+        and leave
+        and yields
+        and _movers_block(target, goal_dist, gobs, budget, tables, cfg, slack)
+    ):
+        for factor, slow in yields:  # does a slower speed let the movers pass?
+            if goal_is_clear(target, goal_dist, gobs, budget, slow, cfg, slack, factor):
+                return target, nan, nan, 5, danger, ([], []), factor
     if not dlo:  # eq. (3): nothing in the way
-        return target, nan, nan, 0, danger, ([], [])
+        return target, nan, nan, 0, danger, ([], []), 1.0
     if committed == committed and (cfg.keep or spot and cfg.guard):
         turning = spot and abs(committed) > cfg.turn_first  # after the turn: driving counts
         hold = cfg.goal_slack if spot else band
         if still_valid(committed, clo, chi, gobs, budget, tables, n, cfg, -hold, turning):
-            return committed, nan, nan, 4, danger, ([], [])
+            return committed, nan, nan, 4, danger, ([], []), 1.0
     vlo, vhi = candidate_intervals(dlo, dhi)
     length = goal_dist if cfg.ray_to_goal else math.inf
     aims = [aim_direction(lo, hi, target, cfg.aim_margin) for lo, hi in zip(vlo, vhi, strict=True)]
@@ -242,12 +286,12 @@ def _direction(  # noqa: PLR0913
     if cfg.guard and vlo[0] == vhi[0]:  # the whole front is danger: no interval at all
         k = -1
     if k >= 0:
-        return aims[k], vlo[k], vhi[k], 2, danger, (vlo, vhi)
+        return aims[k], vlo[k], vhi[k], 2, danger, (vlo, vhi), 1.0
     if cfg.guard:  # nothing passes: the direction the guard likes best, all round
         phi = best_all_round(tables, n, gobs, budget, target, grid, cfg)
-        return phi, nan, nan, 3, danger, (vlo, vhi)
+        return phi, nan, nan, 3, danger, (vlo, vhi), 1.0
     k = max(range(len(vlo)), key=lambda i: (clear[i], -i))  # the paper: the largest clearance
-    return aims[k], vlo[k], vhi[k], 3, danger, (vlo, vhi)
+    return aims[k], vlo[k], vhi[k], 3, danger, (vlo, vhi), 1.0
 
 
 def best_all_round(  # noqa: PLR0913

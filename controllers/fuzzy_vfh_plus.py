@@ -25,6 +25,9 @@ fixes (``docs/controllers.md`` has the ablation of each):
 * ``aim_goal_side``: aim ``aim_margin`` inside the chosen interval's border nearest the
   target instead of at its middle;
 * ``ray_to_goal``: the size test's ray stops at the goal;
+* ``yield_to_movers``: when steering at the goal is safe from static obstacles but a
+  moving one would cross the predicted path, slow down to ``yield_speed`` times the speed,
+  or wait, whichever lets it pass first, instead of swerving round it;
 * ``arc_check``: the arc the command drives during the control period must keep
   ``arc_margin``; if not, the speed is halved, then zero (turning on the spot);
 * ``sense_all_of_c``: C is capped at what the sensor sees whole.
@@ -46,7 +49,7 @@ from controllers._fuzzy_vfh_common import (
     relative_bearing,
 )
 from controllers._fuzzy_vfh_intervals import TIE_BREAKS
-from controllers._fuzzy_vfh_plus_guard import arc_speed, path_table
+from controllers._fuzzy_vfh_plus_guard import arc_speed, guard_tables, yield_factors
 from controllers._fuzzy_vfh_plus_steer import SteerConfig, steer
 from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, disc_obstacles, scan_obstacles
 from controllers.fuzzy import SingletonFIS
@@ -94,6 +97,12 @@ class Params(PaperParams):
             ``aim_margin`` inside its borders, instead of its middle (eq. 8).
         aim_margin: [rad].
         ray_to_goal: the size test's ray stops at the goal.
+        yield_to_movers: steer at the goal at a lower speed when only the full speed's
+            predicted path breaks the guard (a moving obstacle crossing ahead).
+        yield_speed: the slower speed tried first, a factor of the speed in [0, 1) [-];
+            then waiting (factor 0).
+        yield_horizon: how far ahead a slower speed's path is predicted [s] (longer than
+            ``guard_horizon``: a robot that waits cannot dodge what comes at it later).
         arc_check: check the clearance along the arc driven during the control period.
         arc_margin: clearance the arc must keep [m]; None: 0.02 r_r.
         control_period: [s]; None: the time between successive observations.
@@ -129,6 +138,9 @@ class Params(PaperParams):
     aim_goal_side: bool = True
     aim_margin: float = 0.2
     ray_to_goal: bool = True
+    yield_to_movers: bool = True
+    yield_speed: float = 0.5
+    yield_horizon: float = 3.0
     arc_check: bool = True
     arc_margin: float | None = None
     control_period: float | None = None
@@ -144,8 +156,8 @@ class Params(PaperParams):
         """Reject inconsistent values."""
         super().__post_init__()
         positive = (
-            "guard_horizon guard_step yaw_rate_limit yaw_accel_limit control_period track_gap "
-            "track_max_radius track_tolerance track_gate"
+            "guard_horizon guard_step yield_horizon yaw_rate_limit yaw_accel_limit "
+            "control_period track_gap track_max_radius track_tolerance track_gate"
         ).split()
         for name in positive:
             value = getattr(self, name)
@@ -155,6 +167,8 @@ class Params(PaperParams):
             value = getattr(self, name)
             if value is not None and value < 0:
                 raise ValueError(f"{name} must be >= 0, got {value}")
+        if not 0.0 <= self.yield_speed < 1.0:
+            raise ValueError(f"yield_speed must be in [0, 1), got {self.yield_speed}")
         if self.guard_samples < 3 or self.guard_samples % 2 == 0:
             raise ValueError(f"guard_samples must be odd and >= 3, got {self.guard_samples}")
         if not 0.0 < self.track_smoothing <= 1.0:
@@ -171,7 +185,7 @@ class FuzzyVFHPlus:
 
     info = ControllerInfo(
         name="fuzzy-vfh+",
-        version="1",
+        version="2",
         reference="Fuzzy logic controller for mobile robot navigation to avoid dynamic and "
         "static obstacles, with a proximity guard, velocity prediction, hysteresis, yaw "
         "limits, goal-directed steering and an arc check (navsim)",
@@ -210,14 +224,12 @@ class FuzzyVFHPlus:
         self._n_steps = max(1, int(round(p.guard_horizon / p.guard_step)))
         n_dirs = 2 * (p.guard_samples - 1)
         self._grid_step = 2 * math.pi / n_dirs
-        self._tables = np.stack(
-            [
-                path_table(self._step, n_dirs, self._n_steps, self._speed, self._yaw_law),
-                path_table(
-                    self._step, n_dirs, self._n_steps, self._speed, self._yaw_law, p.turn_first
-                ),
-            ]
-        )
+        factors = yield_factors(p.yield_speed) if p.yield_to_movers else ()
+        slow_steps = max(1, int(round(p.yield_horizon / p.guard_step)))
+        self._tables, self._yields = guard_tables(
+            self._step, n_dirs, self._n_steps, self._speed, self._yaw_law, p.turn_first, factors,
+            slow_steps,
+        )  # fmt: skip
         self._angles: np.ndarray | None = None
         self._tracks = np.zeros((0, TRACK_COLUMNS))
         self._t_prev = math.nan
@@ -311,18 +323,19 @@ class FuzzyVFHPlus:
         )  # fmt: skip
         dec = steer(
             cobs, gobs, self._tables, target, goal_dist, D, held, self._straight, cfg,
-            self._blocked, self._held_spot, self._hit, pose.theta % self._grid_step,
+            self._blocked, self._held_spot, self._hit, pose.theta % self._grid_step, self._yields,
         )  # fmt: skip
-        if self._straight and dec.mode != 1:
+        straight = dec.mode in (1, 5)
+        if self._straight and not straight:
             self._hit = goal_dist  # steering at the goal stopped here
-        elif dec.mode == 1:
+        elif straight:
             self._hit = math.nan
-        self._straight = dec.mode == 1
+        self._straight = straight
         self._engaged = dec.engaged
         if dec.mode in (2, 3):
             self._held, self._held_at = pose.theta + dec.phi, (pose.x, pose.y)
             self._held_spot = dec.turn_first
-        elif dec.mode < 2:
+        elif dec.mode < 2 or dec.mode == 5:
             self._held = math.nan
         spot = dec.turn_first and abs(dec.phi) > p.turn_first
         w_fis = self._fis(dec.phi)
@@ -330,7 +343,7 @@ class FuzzyVFHPlus:
         if spot:
             v, scale = 0.0, 0.0
         else:
-            v, scale = self._arc(w, period, gobs)
+            v, scale = self._arc(w, period, gobs, self._speed * dec.speed)
         self._blocked = scale == 0.0 and not spot
         if self._blocked:
             self._held = math.nan
@@ -347,6 +360,7 @@ class FuzzyVFHPlus:
                 "mode": float(dec.mode),
                 "w_fis": w_fis,
                 "speed_scale": scale,
+                "yield_factor": dec.speed,
             },
         )
 
@@ -360,11 +374,13 @@ class FuzzyVFHPlus:
             w = max(w_prev - dw, min(w_prev + dw, w))
         return w
 
-    def _arc(self, w: float, period: float, obstacles: np.ndarray) -> tuple[float, float]:
-        """The speed [m/s] (and its factor) whose arc over the control period is clear."""
+    def _arc(
+        self, w: float, period: float, obstacles: np.ndarray, speed: float
+    ) -> tuple[float, float]:
+        """The speed [m/s] up to ``speed`` (and its factor) whose arc over the period is clear."""
         if not self.params.arc_check or obstacles.shape[1] == 0:
-            return self._speed, 1.0
-        return arc_speed(self._speed, w, period, obstacles, self._r_r, self._arc_margin)
+            return speed, 1.0
+        return arc_speed(speed, w, period, obstacles, self._r_r, self._arc_margin)
 
     def overlay(self) -> list:
         """Circle C, danger/vacant/chosen intervals as wedges and alpha_d as an arrow."""

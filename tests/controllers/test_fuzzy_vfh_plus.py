@@ -5,9 +5,12 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import numpy as np
 import pytest
 from controller_helpers import KHEPERA, KHEPERA_SENSOR, act_once, disc_observation, ray_cast_discs
 
+from controllers._fuzzy_vfh_plus_guard import budgets
+from controllers._fuzzy_vfh_plus_steer import goal_is_clear
 from controllers.fuzzy_vfh_plus import FIRST_PERIOD, FuzzyVFHPlus, Params
 from navsim.checks import make_observation
 from navsim.control import DetectedDisc
@@ -17,7 +20,7 @@ from navsim.registry import controller_params, make_controller
 PLUS = "controllers.fuzzy_vfh_plus:FuzzyVFHPlus"
 FIXES = (
     "guard velocities c_hysteresis keep_interval limit_yaw_rate limit_yaw_accel go_straight "
-    "ray_to_goal aim_goal_side arc_check"
+    "ray_to_goal aim_goal_side arc_check yield_to_movers"
 ).split()
 
 
@@ -50,10 +53,56 @@ def _crossing_disc() -> object:
 
 
 def test_the_guard_uses_the_detected_velocity_of_a_disc_outside_c():
-    cmd = act_once(FuzzyVFHPlus(Params(perception="discs")), _crossing_disc())
+    swerve = Params(perception="discs", yield_to_movers=False)
+    cmd = act_once(FuzzyVFHPlus(swerve), _crossing_disc())
     assert cmd.diagnostics["mode"] != 1.0 and cmd.diagnostics["phi"] > 0.3  # turns away (left)
     static = act_once(FuzzyVFHPlus(Params(perception="discs", velocities=False)), _crossing_disc())
     assert static.diagnostics["mode"] == 1.0 and static.diagnostics["phi"] == 0.0
+
+
+def test_yielding_slows_down_for_a_crossing_disc_instead_of_swerving():
+    # The same crossing disc: at half speed the robot is 3.75 cm ahead when the disc crosses
+    # y = 0, 6.25 cm from its centre (1.5 cm clear, more than the guard's 0.275 cm margin):
+    # it keeps steering at the goal (phi 0) at half speed.
+    cmd = act_once(FuzzyVFHPlus(Params(perception="discs")), _crossing_disc())
+    assert cmd.diagnostics["mode"] == 5.0 and cmd.diagnostics["phi"] == 0.0
+    assert cmd.diagnostics["yield_factor"] == 0.5
+    assert cmd.v == pytest.approx(0.5 * KHEPERA.nominal_speed, rel=1e-12)
+    # Waiting only (factor 0): it stops, still facing the goal.
+    wait = act_once(FuzzyVFHPlus(Params(perception="discs", yield_speed=0.0)), _crossing_disc())
+    assert wait.diagnostics["mode"] == 5.0 and wait.v == 0.0
+    assert wait.w == pytest.approx(0.0, abs=1e-12)
+
+
+def test_only_moving_obstacles_make_it_yield():
+    # The crossing disc standing still (velocity 0): the straight path at full speed passes
+    # it, so there is nothing to yield to; moving, it blocks the full speed's path.
+    from controllers._fuzzy_vfh_plus_steer import _movers_block
+
+    ctrl = FuzzyVFHPlus(Params(perception="discs"))
+    ctrl.reset(robot=KHEPERA, seed=0)
+    cfg = _config(ctrl)
+    moving = np.array([[0.10], [-0.12], [0.02], [0.0], [0.08]])
+    static = moving * np.array([[1.0], [1.0], [1.0], [0.0], [0.0]])
+    for obs, movers in ((moving, True), (static, False)):
+        budget = budgets(obs, ctrl._r_r, ctrl._margin)
+        assert _movers_block(0.0, 0.3, obs, budget, ctrl._tables, cfg, 0.0) is movers
+        assert goal_is_clear(0.0, 0.3, obs, budget, ctrl._tables, cfg) is (not movers)
+
+
+def _config(ctrl: FuzzyVFHPlus):  # type: ignore[no-untyped-def]
+    from controllers._fuzzy_vfh_plus_steer import SteerConfig
+
+    r = ctrl._r_r
+    return SteerConfig(
+        r, r, ctrl._margin, 0.0, 0, False, True, True, True, True, 0.2, 37, ctrl._step,
+        ctrl._n_steps, ctrl._speed, 0.1, 0.001, 0.01,
+    )  # fmt: skip
+
+
+def test_yield_speeds_are_checked():
+    with pytest.raises(ValueError, match="yield_speed"):
+        Params(yield_speed=1.0)
 
 
 def test_without_the_guard_a_disc_outside_c_is_ignored():
