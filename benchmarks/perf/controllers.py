@@ -4,7 +4,8 @@ Records the observations of one fuzzy-vfh episode through a field of 20 static d
 0.10 m scan plus the disc detector, the Khepera profile), then replays them, in order, to a
 freshly reset instance of every controller (VFH's grid evolves as in the episode). Prints the
 header and, per controller, the median, 10th and 90th percentiles and mean of one ``act()``
-[us], plus fuzzy-vfh's ratio to vfh (the paper claims a low computational time). Targets:
+[us], plus fuzzy-vfh's ratio to vfh (the paper claims a low computational time); fuzzy-vfh+ in
+both perception modes beside them (target <= 30 us in scan mode). Targets:
 fuzzy-vfh <= 30 us, potential-field <= 30 us, vfh <= 200 us (median).
 
 Run: ``python -m benchmarks.perf.controllers [--repeat N] [--smoke]``. Each controller
@@ -30,6 +31,8 @@ from navsim.registry import make_controller
 CONTROLLERS: tuple[tuple[str, str, dict[str, Any]], ...] = (
     ("fuzzy-vfh", "fuzzy-vfh", {}),
     ("fuzzy-vfh (discs)", "fuzzy-vfh", {"perception": "discs"}),
+    ("fuzzy-vfh+", "fuzzy-vfh+", {}),
+    ("fuzzy-vfh+ (discs)", "fuzzy-vfh+", {"perception": "discs"}),
     ("vfh", "vfh", {}),
     ("potential-field", "potential-field", {}),
     ("go-to-goal", "go-to-goal", {}),
@@ -165,7 +168,10 @@ def main(argv: list[str] | None = None) -> int:
         "measured between the replays: scale the figures above by it on a loaded machine",
     )
     figure("fuzzy-vfh / vfh median ratio", med["fuzzy-vfh"] / med["vfh"], "x", ".3f")
-    print("targets (median): fuzzy-vfh <= 30 us, potential-field <= 30 us, vfh <= 200 us")
+    print(
+        "targets (median): fuzzy-vfh and fuzzy-vfh+ (scan) <= 30 us, potential-field <= 30 us, "
+        "vfh <= 200 us"
+    )
     return 0
 
 
