@@ -15,6 +15,8 @@ import math
 import numba
 import numpy as np
 
+from controllers._interval_kernel import merge_sorted
+
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi
 #: Header of :func:`fuzzy_vfh_scan`'s output: n_danger, n_vacant, chosen, lo, hi (chosen).
@@ -62,7 +64,7 @@ def fuzzy_vfh_scan(  # noqa: PLR0913
         return out
     nd = _danger_runs(idx, bear, nh, half, dlo, dhi)
     if off_centre:  # off-centre bearings need not be monotone: merge properly
-        nd = _merge_sorted(dlo, dhi, nd)
+        nd = merge_sorted(dlo, dhi, nd)
     nv = _candidate_intervals(dlo, dhi, nd, vlo, vhi)
     best = _choose_interval(vlo, vhi, nv, bear, dist, nh, need, target, by_target, tie)
     out[0] = nd
@@ -129,36 +131,6 @@ def _danger_runs(idx, bear, nh, half, dlo, dhi):  # type: ignore[no-untyped-def]
             nd += 1
             start = j
     return nd
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _merge_sorted(dlo, dhi, nd):  # type: ignore[no-untyped-def]
-    for i in range(1, nd):  # insertion sort of the (lo, hi) pairs
-        a = dlo[i]
-        b = dhi[i]
-        j = i - 1
-        while j >= 0 and (dlo[j] > a or (dlo[j] == a and dhi[j] > b)):
-            dlo[j + 1] = dlo[j]
-            dhi[j + 1] = dhi[j]
-            j -= 1
-        dlo[j + 1] = a
-        dhi[j + 1] = b
-    k = 0
-    for i in range(nd):
-        a = dlo[i]
-        b = dhi[i]
-        if -HALF_PI > a:
-            a = -HALF_PI
-        if HALF_PI < b:
-            b = HALF_PI
-        if k > 0 and a <= dhi[k - 1]:
-            if b > dhi[k - 1]:
-                dhi[k - 1] = b
-        else:
-            dlo[k] = a
-            dhi[k] = b
-            k += 1
-    return k
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

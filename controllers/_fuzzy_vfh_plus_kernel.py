@@ -23,6 +23,8 @@ import math
 import numba
 import numpy as np
 
+from controllers._interval_kernel import merge_sorted
+
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi
 #: Slack [m] below an obstacle's current clearance that still counts as "not approaching"
@@ -186,7 +188,7 @@ def danger_kernel(  # noqa: PLR0913
             hi[ni] = b + half
             inside[ni] = j
             ni += 1
-    nc = _merge_sorted(lo, hi, ni)
+    nc = merge_sorted(lo, hi, ni)
     m = gobs.shape[1]
     budget = np.empty(m)
     for j in range(m):  # budgets
@@ -207,7 +209,7 @@ def danger_kernel(  # noqa: PLR0913
                 table, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0, base, seed
             )
         nd = _runs_below(scores, samples, dlo, dhi, nd)
-    nd = _merge_sorted(dlo, dhi, nd)
+    nd = merge_sorted(dlo, dhi, nd)
     return (
         lo[:nc].copy(),
         hi[:nc].copy(),
@@ -233,34 +235,4 @@ def _runs_below(scores, samples, lo, hi, k):  # type: ignore[no-untyped-def]
             hi[k] = b if b < HALF_PI else HALF_PI
             k += 1
             run = -1
-    return k
-
-
-@numba.njit(cache=True, nogil=True)
-def _merge_sorted(lo, hi, n):  # type: ignore[no-untyped-def]
-    for i in range(1, n):  # insertion sort of the (lo, hi) pairs: sorted() on tuples
-        a = lo[i]
-        b = hi[i]
-        j = i - 1
-        while j >= 0 and (lo[j] > a or (lo[j] == a and hi[j] > b)):
-            lo[j + 1] = lo[j]
-            hi[j + 1] = hi[j]
-            j -= 1
-        lo[j + 1] = a
-        hi[j + 1] = b
-    k = 0
-    for i in range(n):
-        a = lo[i]
-        b = hi[i]
-        if -HALF_PI > a:
-            a = -HALF_PI
-        if HALF_PI < b:
-            b = HALF_PI
-        if k > 0 and a <= hi[k - 1]:
-            if b > hi[k - 1]:
-                hi[k - 1] = b
-        else:
-            lo[k] = a
-            hi[k] = b
-            k += 1
     return k
