@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from navsim.crowds.placement import circle_crossing, square_crossing
 from navsim.errors import SpecError
 from navsim.footprint import obstacle_clearance, obstacle_gap, point_distance
 from navsim.parse import check_unique_ids, shape_words
@@ -23,6 +24,7 @@ from navsim.specs import (
     ConstantVelocity,
     DiscObstacle,
     Obstacle,
+    RandomAgents,
     RandomObstacles,
     ScenarioSpec,
     Start,
@@ -107,9 +109,49 @@ def _draw(spec: ScenarioSpec, rng: np.random.Generator) -> ScenarioSpec:
     placed: list[Obstacle] = list(spec.obstacles)
     for k, block in enumerate(rand.obstacles):  # type: ignore[union-attr]
         placed += _place_block(spec, k, block, start, placed, rng)
+    for k, agents in enumerate(rand.agents):  # type: ignore[union-attr] - after the obstacles
+        placed += _place_agents(spec, k, agents, start, placed, rng)
     concrete = dataclasses.replace(spec, start=start, obstacles=tuple(placed), random=None)
     check_unique_ids(concrete, f"scenario {spec.name!r}")
     return concrete
+
+
+def _place_agents(
+    spec: ScenarioSpec,
+    k: int,
+    block: RandomAgents,
+    start: Start,
+    placed: list[Obstacle],
+    rng: np.random.Generator,
+) -> list[Obstacle]:
+    """Agent block ``k``'s agents in its CrowdNav layout (:mod:`navsim.crowds.placement`).
+
+    The robot's start and goal (its circumscribed disc) and every disc obstacle placed so far
+    are kept clear by the block's ``gap``; the draws come from ``rng`` alone, in agent order.
+    """
+    r = spec.robot.circumradius
+    cx, cy = block.centre
+    clear = [(start.x - cx, start.y - cy, r), (spec.goal.x - cx, spec.goal.y - cy, r)]
+    clear += [(ob.x - cx, ob.y - cy, ob.radius) for ob in placed if isinstance(ob, DiscObstacle)]
+    place = circle_crossing if block.layout == "circle" else square_crossing
+    extra = {"jitter": block.jitter} if block.layout == "circle" else {}
+    try:
+        starts, goals = place(block.count, block.radius, block.size, rng, gap=block.gap,
+                              keep_clear=np.array(clear), max_tries=block.max_tries, **extra)  # fmt: skip
+    except SpecError as exc:
+        raise SpecError(f"scenario {spec.name!r}: random.agents[{k}]: {exc}") from None
+    return [
+        DiscObstacle(
+            x=float(x) + cx,
+            y=float(y) + cy,
+            radius=block.radius,
+            id=spec.random.agent_id(k, i),  # type: ignore[union-attr]
+            motion=block.motion.with_route(
+                (float(x) + cx, float(y) + cy), (float(gx) + cx, float(gy) + cy), block.round_trip
+            ),
+        )
+        for i, ((x, y), (gx, gy)) in enumerate(zip(starts.tolist(), goals.tolist(), strict=True))
+    ]
 
 
 def _place_block(

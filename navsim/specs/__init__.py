@@ -8,7 +8,7 @@ behaviours). Reading them from files is :mod:`navsim.scenario`'s job; checking t
 each other is :mod:`navsim.parse`'s.
 """
 
-from navsim.specs.crowd import AgentMotion
+from navsim.specs.crowd import AgentMotion, AgentTemplate, RandomAgents
 from navsim.specs.obstacles import (
     Bounce,
     BoxObstacle,
@@ -46,6 +46,7 @@ from navsim.specs.scenario import (
 __all__ = [
     "ROBOT_PROFILES",
     "AgentMotion",
+    "AgentTemplate",
     "SENSOR_OF_ROBOT",
     "SENSOR_PROFILES",
     "Arena",
@@ -63,6 +64,7 @@ __all__ = [
     "Physics",
     "PolygonObstacle",
     "Random",
+    "RandomAgents",
     "RandomObstacles",
     "RobotSpec",
     "ScenarioSpec",

@@ -115,17 +115,17 @@ _row("dynamic.mass", _S, "`dynamic.mass`",
      Bound(1e-3, 1e6, "kg", "outside 1 g to 1000 t contact impulses lose meaning"))  # fmt: skip
 _row("dynamic.friction", _S, "`dynamic.friction`",
      Bound(0.0, 10.0, "", "a friction coefficient beyond 10 is glue"))  # fmt: skip
-_row("random.blocks", _S, "`random.obstacles` (blocks)",
+_row("random.blocks", _S, "`random.obstacles`, `random.agents` (blocks)",
      Bound(0, 100, "blocks", "each block is placed on its own; 100 are plenty"))  # fmt: skip
-_row("random.count", _S, "`random.obstacles[].count`",
+_row("random.count", _S, "`random.obstacles[].count`, `random.agents[].count`",
      Bound(0, 10_000, "obstacles", "see `obstacles`"))  # fmt: skip
-_row("random.size", _S, "`random.obstacles[].size`",
+_row("random.size", _S, "`random.obstacles[].size`, `random.agents[].size`, `random.agents[].radius`",
      Bound(1e-3, 1e3, "m", "as obstacle extents: 1 mm to 1 km"))  # fmt: skip
-_row("random.gap", _S, "`random.obstacles[].min_gap`, `random.obstacles[].clearance`",
+_row("random.gap", _S, "`random.obstacles[].min_gap`, `random.obstacles[].clearance`, `random.agents[].gap`, `random.agents[].jitter`",
      Bound(0.0, 1e4, "m", "up to the largest arena"))  # fmt: skip
 _row("random.speed", _S, "`random.obstacles[].speed`",
      Bound(0.0, 100.0, "m/s", "faster obstacles must also pass the per-step motion rule"))  # fmt: skip
-_row("random.max_tries", _S, "`random.obstacles[].max_tries`",
+_row("random.max_tries", _S, "`random.obstacles[].max_tries`, `random.agents[].max_tries` (per agent)",
      Bound(1, 100_000, "tries", "about a second of placement; then the block fails with a count"))  # fmt: skip
 _row("limits.control_dt", _S, "`limits.control_dt`",
      Bound(1e-3, 1.0, "s", "control from 1 kHz to 1 Hz"))  # fmt: skip

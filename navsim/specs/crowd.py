@@ -15,9 +15,10 @@ in dynamic environments" (HL, 2013); navground: https://idsia-robotics.github.io
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import ClassVar
+from typing import ClassVar, Literal
 
 from navsim.specparse import ANGLE, NONNEG, POS, register_tagged
 from navsim.specs.bounds import BOUNDS as _B
@@ -147,3 +148,75 @@ class AgentMotion(ExternalMotion):
 
 
 register_tagged(ConstantVelocity, AgentMotion)  # ``motion: {type: agent, ...}`` on a disc
+
+
+@dataclass(frozen=True, kw_only=True)
+class AgentTemplate(AgentMotion):
+    """What every agent of a :class:`RandomAgents` block shares: an :class:`AgentMotion` without a route.
+
+    The block's layout draws each agent's goal, so ``goal``, ``waypoints`` and ``loop`` stay
+    out. Not a member of the motion union (no ``type`` key in a file).
+    """
+
+    TAG: ClassVar[str | None] = None  # type: ignore[misc]
+
+    def check(self) -> str | None:
+        """No route; speed <= max_speed."""
+        if self.goal is not None or self.waypoints or self.loop:
+            return "leave out goal, waypoints and loop: the layout draws each agent's goal"
+        if self.max_speed is not None and self.speed > self.max_speed:
+            return f"speed: {self.speed:g} m/s exceeds max_speed {self.max_speed:g} m/s"
+        return None
+
+    def with_route(
+        self, start: tuple[float, float], goal: tuple[float, float], round_trip: bool = False
+    ) -> AgentMotion:
+        """The motion of an agent at ``start`` walking to ``goal`` [m] (and back, forever)."""
+        values = {f.name: getattr(self, f.name) for f in dataclasses.fields(AgentMotion) if f.init}
+        if round_trip:
+            return AgentMotion(**{**values, "waypoints": (goal, start), "loop": True})
+        return AgentMotion(**{**values, "goal": goal})
+
+
+@dataclass(frozen=True)
+class RandomAgents:
+    """``count`` crowd agents in one of CrowdNav's random layouts, drawn from the episode seed.
+
+    ``circle``: each agent starts on the circle of radius ``size`` about ``centre`` at a
+    uniform angle, moved by a uniform offset of up to ``jitter`` / 2 per coordinate, and
+    walks to the antipode of its start (CrowdNav's circle crossing; CrowdNav uses a radius of
+    4 m and the agent's preferred speed in m/s as the jitter in metres). ``square``: each
+    starts at a uniform point of the left or the right half (a fair coin) of the square of
+    side ``size`` about ``centre`` and walks to a uniform point of the other half (CrowdNav's
+    square crossing, 10 m). Starts keep ``gap`` (surface to surface; CrowdNav's
+    ``discomfort_dist``, 0.2 m) from each other, from the robot's start and goal and from the
+    disc obstacles placed before; goals likewise from each other. Every agent gets
+    ``motion`` with its drawn goal; with ``round_trip`` it walks to its goal and back to its
+    start, forever, so the crowd keeps moving (as the suite's crowd files do). See
+    :mod:`navsim.crowds.placement`.
+    """
+
+    count: int = field(metadata=_B["random.count"].meta())
+    layout: Literal["circle", "square"]
+    size: float = field(metadata=_B["random.size"].meta())  # [m] circle radius or square side
+    centre: tuple[float, float] = field(default=(0.0, 0.0), metadata=_POSITION)  # [m]
+    radius: float = field(default=0.3, metadata=_B["random.size"].meta())  # [m] each agent's
+    jitter: float = field(default=0.0, metadata=_B["random.gap"].meta())  # [m] circle only
+    gap: float = field(default=0.0, metadata=_B["random.gap"].meta())  # [m]
+    motion: AgentTemplate = field(default_factory=AgentTemplate)
+    round_trip: bool = False
+    id_prefix: str = "a"
+    max_tries: int = field(default=1000, metadata=_B["random.max_tries"].meta())
+
+    def check(self) -> str | None:
+        """The jitter belongs to the circle layout."""
+        if self.layout != "circle" and self.jitter:
+            return "jitter: only the circle layout moves its starts"
+        return None
+
+    @property
+    def reach(self) -> float:
+        """How far from ``centre`` an agent's disc may come, per coordinate [m]."""
+        if self.layout == "circle":
+            return self.size + 0.5 * self.jitter + self.radius
+        return 0.5 * self.size + self.radius

@@ -12,6 +12,7 @@ from navsim import specparse
 from navsim.geometry import Point, Pose
 from navsim.specparse import ANGLE
 from navsim.specs.bounds import BOUNDS as _B
+from navsim.specs.crowd import RandomAgents
 from navsim.specs.obstacles import Obstacle, WallObstacle
 from navsim.specs.robot import DiscDetectorSpec, RobotSpec, SensorSpec
 
@@ -128,6 +129,11 @@ class Random:
 
     obstacles: tuple[RandomObstacles, ...] = field(default=(), metadata=_B["random.blocks"].items())
     start_heading: tuple[float, float] | None = field(default=None, metadata=_ANGLE)  # [rad]
+    # crowd agents in CrowdNav's layouts, drawn after the obstacles (left out of files and
+    # hashes while empty, so scenarios without them keep their hashes)
+    agents: tuple[RandomAgents, ...] = field(
+        default=(), metadata=_B["random.blocks"].items(omit_default=True)
+    )
 
     def obstacle_id(self, block: int, i: int) -> str:
         """The id of obstacle ``i`` of block ``block``: ``<id_prefix><i>``, or ``<id_prefix><block>-<i>`` when there are several blocks.
@@ -137,6 +143,15 @@ class Random:
         """
         prefix = self.obstacles[block].id_prefix
         return f"{prefix}{block}-{i}" if len(self.obstacles) > 1 else f"{prefix}{i}"
+
+    def agent_id(self, block: int, i: int) -> str:
+        """The id of agent ``i`` of agent block ``block``, named as :meth:`obstacle_id` names obstacles.
+
+        >>> Random(agents=(RandomAgents(2, "circle", 4.0),)).agent_id(0, 1)
+        'a1'
+        """
+        prefix = self.agents[block].id_prefix
+        return f"{prefix}{block}-{i}" if len(self.agents) > 1 else f"{prefix}{i}"
 
 
 @dataclass(frozen=True)
@@ -203,7 +218,9 @@ class ScenarioSpec:
     def is_concrete(self) -> bool:
         """True when nothing random is left to resolve."""
         return self.random is None or (
-            not self.random.obstacles and self.random.start_heading is None
+            not self.random.obstacles
+            and not self.random.agents
+            and self.random.start_heading is None
         )
 
     def to_dict(self) -> dict[str, Any]:
