@@ -15,6 +15,7 @@ from navsim.episode import run_episode  # noqa: E402
 from navsim.errors import SpecError  # noqa: E402
 from navsim.metrics.social import agent_tracks, social_metrics  # noqa: E402
 from navsim.registry import registry  # noqa: E402
+from navsim.sampling import episode_streams, resolve  # noqa: E402
 from navsim.scenario import load_scenario  # noqa: E402
 
 SCENARIOS = Path(__file__).parents[2] / "benchmarks" / "suites" / "scenarios"
@@ -27,11 +28,14 @@ def crowd(name, max_time=6.0):
 
 def test_every_crowd_file_loads_with_its_agents():
     files = sorted(SCENARIOS.glob("crowd-*.yaml"))
-    assert len(files) == 24
+    fixed = [f for f in files if not f.stem.startswith("crowd-random-")]
+    assert len(fixed) == 24 and len(files) > 24  # the suite's 24 and the random crossings
     for f in files:
         spec = load_scenario(f)
+        if not spec.is_concrete:  # random.agents: the crowd is drawn from the seed
+            spec = resolve(spec, episode_streams(0)[0])
         agents = [ob for ob in spec.obstacles if getattr(ob, "motion", None) is not None]
-        n = int(f.stem.split("-")[2])
+        n = int(f.stem.split("-")[-2 if "invisible" in f.stem else -1])
         assert len(agents) == n
         assert all(ob.motion.robot_visible == ("invisible" not in f.stem) for ob in agents)
 
