@@ -117,7 +117,7 @@ _row("dynamic.friction", _S, "`dynamic.friction`",
      Bound(0.0, 10.0, "", "a friction coefficient beyond 10 is glue"))  # fmt: skip
 _row("random.blocks", _S, "`random.obstacles`, `random.agents` (blocks)",
      Bound(0, 100, "blocks", "each block is placed on its own; 100 are plenty"))  # fmt: skip
-_row("random.count", _S, "`random.obstacles[].count`, `random.agents[].count`",
+_row("random.count", _S, "`random.obstacles[].count`",
      Bound(0, 10_000, "obstacles", "see `obstacles`"))  # fmt: skip
 _row("random.size", _S, "`random.obstacles[].size`, `random.agents[].size`, `random.agents[].radius`",
      Bound(1e-3, 1e3, "m", "as obstacle extents: 1 mm to 1 km"))  # fmt: skip
@@ -125,8 +125,12 @@ _row("random.gap", _S, "`random.obstacles[].min_gap`, `random.obstacles[].cleara
      Bound(0.0, 1e4, "m", "up to the largest arena"))  # fmt: skip
 _row("random.speed", _S, "`random.obstacles[].speed`",
      Bound(0.0, 100.0, "m/s", "faster obstacles must also pass the per-step motion rule"))  # fmt: skip
-_row("random.max_tries", _S, "`random.obstacles[].max_tries`, `random.agents[].max_tries` (per agent)",
+_row("random.max_tries", _S, "`random.obstacles[].max_tries`",
      Bound(1, 100_000, "tries", "about a second of placement; then the block fails with a count"))  # fmt: skip
+_row("random.agents", _S, "`random.agents[].count`",
+     Bound(0, 1_000, "agents", "each is a navground agent at every update, and placement checks every pair"))  # fmt: skip
+_row("random.agent_tries", _S, "`random.agents[].max_tries` (per agent)",
+     Bound(1, 10_000, "tries", "with 1,000 agents, seconds of placement before a crowd that does not fit fails"))  # fmt: skip
 _row("limits.control_dt", _S, "`limits.control_dt`",
      Bound(1e-3, 1.0, "s", "control from 1 kHz to 1 Hz"))  # fmt: skip
 _row("limits.physics_substeps", _S, "`limits.physics_substeps`",

@@ -196,7 +196,7 @@ class RandomAgents:
     :mod:`navsim.crowds.placement`.
     """
 
-    count: int = field(metadata=_B["random.count"].meta())
+    count: int = field(metadata=_B["random.agents"].meta())
     layout: Literal["circle", "square"]
     size: float = field(metadata=_B["random.size"].meta())  # [m] circle radius or square side
     centre: tuple[float, float] = field(default=(0.0, 0.0), metadata=_POSITION)  # [m]
@@ -206,7 +206,7 @@ class RandomAgents:
     motion: AgentTemplate = field(default_factory=AgentTemplate)
     round_trip: bool = False
     id_prefix: str = "a"
-    max_tries: int = field(default=1000, metadata=_B["random.max_tries"].meta())
+    max_tries: int = field(default=1000, metadata=_B["random.agent_tries"].meta())
 
     def check(self) -> str | None:
         """The jitter belongs to the circle layout."""
