@@ -17,7 +17,7 @@ from typing import Any
 import yaml
 
 from navsim import specparse
-from navsim.crowds import crowd_problem
+from navsim.crowds import crowd_problem, random_crowd_problem
 from navsim.errors import SpecError
 from navsim.footprint import inradius, obstacle_clearance, point_distance
 from navsim.motion import make_law
@@ -185,39 +185,9 @@ def validate_scenario(spec: ScenarioSpec) -> str | None:
         _arena_problem(spec)
         or _obstacle_problem(spec)
         or crowd_problem(spec)  # one period and one robot visibility per crowd
-        or _random_agents_problem(spec)
+        or random_crowd_problem(spec)  # random.agents: in the arena, one crowd
         or derived_problem(spec)
     )
-
-
-def _random_agents_problem(spec: ScenarioSpec) -> str | None:
-    """Random agent blocks: inside the arena, and one crowd with the file's agents."""
-    blocks = spec.random.agents if spec.random is not None else ()
-    if not blocks:
-        return None
-    a = spec.arena
-    crowd = [
-        ob.motion for ob in spec.obstacles if isinstance(getattr(ob, "motion", None), AgentMotion)
-    ]
-    crowd += [b.motion for b in blocks]
-    for k, b in enumerate(blocks):
-        cx, cy, reach = b.centre[0], b.centre[1], b.reach
-        if a is not None and not (
-            a.x_min <= cx - reach and cx + reach <= a.x_max
-            and a.y_min <= cy - reach and cy + reach <= a.y_max
-        ):  # fmt: skip
-            return (
-                f"random.agents[{k}]: the {b.layout} layout reaches {reach:g} m from "
-                f"({cx:g}, {cy:g}), beyond the arena; a smaller size or a larger arena"
-            )
-        m, first = b.motion, crowd[0]
-        if m.period != first.period or m.robot_visible != first.robot_visible:
-            return (
-                f"random.agents[{k}].motion: period and robot_visible must match the crowd's "
-                f"(period {first.period:g} s, robot_visible {first.robot_visible}); a crowd "
-                "shares one driver"
-            )
-    return None
 
 
 def _arena_problem(spec: ScenarioSpec) -> str | None:

@@ -21,6 +21,7 @@ from navsim.crowds.scene import (
     crowd_agents,
     crowd_problem,
     other_movers,
+    random_crowd_problem,
     static_geometry,
 )
 from navsim.errors import SpecError
@@ -102,6 +103,7 @@ __all__ = [
     "make_driver",
     "navground_available",
     "other_movers",
+    "random_crowd_problem",
     "square_crossing",
     "static_geometry",
     "with_route_noise",

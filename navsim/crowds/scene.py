@@ -98,6 +98,40 @@ def crowd_problem(spec: ScenarioSpec) -> str | None:
     return None
 
 
+def random_crowd_problem(spec: ScenarioSpec) -> str | None:
+    """A rule the ``random.agents`` blocks of ``spec`` break, or None.
+
+    Each block's layout lies inside the arena, and its agents join the file's in one crowd:
+    the same ``period`` and ``robot_visible`` (:func:`crowd_problem`).
+    """
+    blocks = spec.random.agents if spec.random is not None else ()
+    if not blocks:
+        return None
+    a = spec.arena
+    crowd = [
+        ob.motion for ob in spec.obstacles if isinstance(getattr(ob, "motion", None), AgentMotion)
+    ]
+    crowd += [b.motion for b in blocks]
+    for k, b in enumerate(blocks):
+        cx, cy, reach = b.centre[0], b.centre[1], b.reach
+        if a is not None and not (
+            a.x_min <= cx - reach and cx + reach <= a.x_max
+            and a.y_min <= cy - reach and cy + reach <= a.y_max
+        ):  # fmt: skip
+            return (
+                f"random.agents[{k}]: the {b.layout} layout reaches {reach:g} m from "
+                f"({cx:g}, {cy:g}), beyond the arena; a smaller size or a larger arena"
+            )
+        m, first = b.motion, crowd[0]
+        if m.period != first.period or m.robot_visible != first.robot_visible:
+            return (
+                f"random.agents[{k}].motion: period and robot_visible must match the crowd's "
+                f"(period {first.period:g} s, robot_visible {first.robot_visible}); a crowd "
+                "shares one driver"
+            )
+    return None
+
+
 def static_geometry(spec: ScenarioSpec) -> tuple[np.ndarray, np.ndarray]:
     """The static obstacles as navground sees them.
 
