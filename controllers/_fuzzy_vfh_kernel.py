@@ -15,7 +15,7 @@ import math
 import numba
 import numpy as np
 
-from controllers._interval_kernel import merge_sorted
+from controllers._fuzzy_shared_kernel import merge_sorted, obstacle_clearance
 
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi
@@ -239,21 +239,7 @@ def guard_path_clearances(  # noqa: PLR0913
     for p in range(k):
         best = math.inf
         for j in range(n_obs):
-            xj = obstacles[0, j]
-            yj = obstacles[1, j]
-            vxj = obstacles[3, j]
-            vyj = obstacles[4, j]
-            low = math.inf
-            for i in range(n_steps):
-                t = (i + 1) * step
-                px = paths[p, i, 0]
-                py = paths[p, i, 1]
-                dx = (px * c - py * s) - (xj + vxj * t)
-                dy = (px * s + py * c) - (yj + vyj * t)
-                d2 = dx * dx + dy * dy
-                if d2 < low:
-                    low = d2
-            clear = math.sqrt(low) - obstacles[2, j] - r_r - budget[j]
+            clear = obstacle_clearance(paths, p, step, n_steps, obstacles, budget, r_r, c, s, j)
             if clear < best:
                 best = clear
         out[p] = best

@@ -23,7 +23,7 @@ import math
 import numba
 import numpy as np
 
-from controllers._interval_kernel import merge_sorted
+from controllers._fuzzy_shared_kernel import merge_sorted, obstacle_clearance
 
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi
@@ -122,7 +122,7 @@ def _path_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, base,
         h = math.hypot(table[k, i, 0], table[k, i, 1])
         if h > reach:
             reach = h
-    cut = _obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, seed)
+    cut = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, seed)
     best = math.inf
     for j in range(obstacles.shape[1]):
         if j == seed:
@@ -130,29 +130,10 @@ def _path_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, base,
         elif base[j] - reach > cut:
             continue
         else:
-            clear = _obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j)
+            clear = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j)
         if clear < best:
             best = clear
     return best
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j):  # type: ignore[no-untyped-def]
-    xj = obstacles[0, j]
-    yj = obstacles[1, j]
-    vxj = obstacles[3, j]
-    vyj = obstacles[4, j]
-    low = math.inf
-    for i in range(n_steps):
-        t = (i + 1) * step
-        px = table[k, i, 0]
-        py = table[k, i, 1]
-        dx = (px * c - py * s) - (xj + vxj * t)
-        dy = (px * s + py * c) - (yj + vyj * t)
-        d2 = dx * dx + dy * dy
-        if d2 < low:
-            low = d2
-    return math.sqrt(low) - obstacles[2, j] - r_r - budget[j]
 
 
 @numba.njit(cache=True, nogil=True)
