@@ -104,7 +104,11 @@ def test_scenarios_without_agent_blocks_keep_their_file_form_and_hash() -> None:
         ({"count": 3, "layout": "square", "size": 4.0, "jitter": 0.5}, {}, "only the circle"),
         ({**CIRCLE, "size": 7.5}, {}, "beyond the arena"),
         ({**CIRCLE, "motion": {"period": 0.2}}, {"file_agent": True}, "must match the crowd's"),
-        ({**CIRCLE, "count": 0, "layout": "hexagon"}, {}, "layout"),
+        (
+            {**CIRCLE, "count": 0, "layout": "hexagon"},
+            {},
+            r"layout: expected one of 'circle', 'square'",
+        ),
     ],
 )
 def test_bad_blocks_fail_in_one_line(block, extra, message) -> None:  # type: ignore[no-untyped-def]
@@ -137,6 +141,6 @@ def test_episodes_on_random_crowds_are_bitwise_repeatable() -> None:
 def test_round_trip_agents_walk_to_their_goal_and_back_forever() -> None:
     for o in agents_of(scenario([{**CIRCLE, "round_trip": True}]), 3):
         assert o.motion.goal is None and o.motion.loop
-        assert o.motion.waypoints == (pytest.approx(o.motion.waypoints[0]), (o.x, o.y))
+        assert len(o.motion.waypoints) == 2 and o.motion.waypoints[1] == (o.x, o.y)  # back home
         gx, gy = o.motion.waypoints[0]
         assert (gx + o.x, gy + o.y) == pytest.approx((2.0, -1.0), abs=1e-12)  # antipodes
