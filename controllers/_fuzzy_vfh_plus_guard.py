@@ -74,6 +74,23 @@ def path_table(  # noqa: PLR0913
     return table
 
 
+def path_circles(table: np.ndarray) -> np.ndarray:
+    """Per path of ``table`` (directions, steps, 2) a circle holding all its points [m].
+
+    Rows (centre x, centre y, radius): the centre of the points' bounding box and the
+    largest distance of a point from it, widened by a rounding allowance. The compiled
+    guard skips an obstacle too far from a path's circle to be its nearest
+    (:func:`controllers._fuzzy_vfh_plus_kernel.path_score`).
+
+    >>> path_circles(np.array([[[0.0, 0.0], [0.02, 0.0]]])).round(9).tolist()
+    [[0.01, 0.0, 0.01]]
+    """
+    centre = 0.5 * (table.min(axis=1) + table.max(axis=1))
+    off = table - centre[:, None, :]
+    rho = np.hypot(off[..., 0], off[..., 1]).max(axis=1)
+    return np.ascontiguousarray(np.column_stack([centre, rho * (1.0 + 1e-9) + 1e-12]))
+
+
 def yield_factors(speed: float) -> tuple[float, ...]:
     """The speed factors ``yield_to_movers`` tries, in order: ``speed``, then waiting.
 

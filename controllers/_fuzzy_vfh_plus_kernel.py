@@ -1,19 +1,30 @@
-"""Compiled (numba) guard of ``fuzzy_vfh_plus``: C's danger and the guard's scores per call.
+"""Compiled (numba) guard of ``fuzzy_vfh_plus``: C's danger, budgets and the guard's scores.
 
-Two kernels, each the twin of readable functions above it (the same operations in the same
-order, no fastmath, ``math.hypot``/``math.sqrt``/``math.cos``/``math.sin``/``math.atan2``
-lowering to the C library's, which the twins call too). Bitwise equality:
-``tests/controllers/test_fuzzy_vfh_plus_kernels.py``. The scan's tracking has its own
-kernel module, :mod:`controllers._fuzzy_vfh_plus_track_kernel`.
+The building blocks of the whole control step
+(:func:`controllers._fuzzy_vfh_plus_step_kernel.step_kernel`), each the twin of readable
+functions (the same operations in the same order, no fastmath, ``math.hypot``/
+``math.sqrt``/``math.cos``/``math.sin``/``math.atan2`` lowering to the C library's, which
+the twins call too). Bitwise equality: ``tests/controllers/test_fuzzy_vfh_plus_kernels.py``.
+The scan's tracking has its own kernel module, :mod:`controllers._fuzzy_vfh_plus_track_kernel`.
 
-* :func:`danger_kernel`: C's danger intervals of the scan points, the obstacles' budgets,
-  the guard's scores of the front directions and all danger intervals, merged; twins
-  ``circle_danger``, ``budgets``, ``guard_scores``, ``runs_below`` and ``merge_sorted``;
+* :func:`c_points`: C's merged danger intervals of the scan points and the points inside C;
+  twin ``_fuzzy_vfh_plus_rules.circle_danger`` (points only);
+* :func:`guard_danger`: the obstacles' budgets, the guard's scores of the front directions
+  and all danger intervals, merged; twins ``budgets``, ``guard_scores``, ``runs_below``,
+  ``merge_sorted``;
+* :func:`danger_kernel`: the two above in one call (what ``_direction`` does first);
+* :func:`path_score`: one path's guard score (twin ``_fuzzy_vfh_plus_guard.path_clearance``);
+* :func:`arc_speed_kernel`: the arc check (twin ``_fuzzy_vfh_plus_guard.arc_speed``);
 * :func:`best_all_round_kernel`: the guard's score of every direction all round after a turn
-  on the spot, and the one :func:`~controllers._fuzzy_vfh_plus_steer.best_direction` picks;
-  twin :func:`controllers._fuzzy_vfh_plus_steer.best_all_round` with ``compiled=False``.
+  on the spot, and the one ``best_direction`` picks; twin
+  :func:`controllers._fuzzy_vfh_plus_steer.best_all_round` with ``compiled=False``.
 
-``cache=True`` keeps the compiled code on disk.
+The scores skip obstacles that cannot be the nearest: every path of a table lies in a circle
+(``circles``, :func:`controllers._fuzzy_vfh_plus_guard.path_circles`, per episode), so an
+obstacle farther from it than the best clearance so far plus its radius, its reach over the
+horizon and its budget cannot give a smaller clearance. The minimum is the same float, bit
+for bit (the bound carries :data:`BOUND_MARGIN` for rounding). ``cache=True`` keeps the
+compiled code on disk.
 """
 
 from __future__ import annotations
@@ -39,6 +50,7 @@ NEAR_TIE = 5e-4
 @numba.njit(cache=True, nogil=True)
 def best_all_round_kernel(  # noqa: PLR0913
     table: np.ndarray,  # (directions, steps, 2): the paths after a turn on the spot
+    circles: np.ndarray,  # (directions, 3): each path's enclosing circle
     step: float,
     n_steps: int,
     obstacles: np.ndarray,  # (5, n): x, y, radius, vx, vy
@@ -53,17 +65,16 @@ def best_all_round_kernel(  # noqa: PLR0913
     spacing = TWO_PI / m_all
     scores = np.empty(m_all)
     bearings = np.empty(m_all)
-    base, seed = _bounds(obstacles, budget, r_r, n_steps * step)
+    pad, seed = pads(obstacles, budget, r_r, n_steps * step)
     for m in range(m_all):
         b = (-math.pi + m * spacing - grid + math.pi) % TWO_PI - math.pi
         bearings[m] = b
         k = int(math.floor((b + math.pi) * m_all / TWO_PI + 0.5)) % m_all  # direction_index
         d = b - (-math.pi + k * (TWO_PI / m_all))
-        c = math.cos(d)
-        s = math.sin(d)
-        scores[m] = _path_clearance(
-            table, k, step, n_steps, obstacles, budget, r_r, c, s, base, seed
-        )
+        scores[m] = path_score(
+            table, circles, k, step, n_steps, obstacles, budget, r_r, math.cos(d), math.sin(d),
+            pad, seed,
+        )  # fmt: skip
     top = scores[0]
     for m in range(1, m_all):
         if scores[m] > top:
@@ -82,85 +93,65 @@ def best_all_round_kernel(  # noqa: PLR0913
 
 
 @numba.njit(cache=True, nogil=True)
-def _bounds(obstacles, budget, r_r, horizon):  # type: ignore[no-untyped-def]
-    """Per obstacle a lower bound of its clearance plus a path's reach; the least one's index.
+def pads(obstacles, budget, r_r, horizon):  # type: ignore[no-untyped-def]
+    """Per obstacle what its clearance can lose beyond its distance to a path; the seed.
 
-    Over t <= ``horizon`` an obstacle's centre stays within |v| t of where it is, and a path
-    point within its distance (the reach) from the robot: (clearance - budget) >= |o| -
-    |v| horizon - reach - radius - r_r - budget, less :data:`BOUND_MARGIN` for rounding.
+    Over t <= ``horizon`` [s] an obstacle's centre stays within |v| t of where it is, so its
+    (clearance - budget) along a path is at least its distance to the path's points less
+    ``pad`` = |v| horizon + radius + r_r + budget + :data:`BOUND_MARGIN`. The seed is the
+    obstacle whose distance from the robot less its pad is least (measured first).
     """
     n = obstacles.shape[1]
-    base = np.empty(n)
+    pad = np.empty(n)
     seed = -1
+    least = math.inf
     for j in range(n):
         speed = math.hypot(obstacles[3, j], obstacles[4, j])
-        base[j] = (
-            math.hypot(obstacles[0, j], obstacles[1, j])
-            - speed * horizon
-            - obstacles[2, j]
-            - r_r
-            - budget[j]
-            - BOUND_MARGIN
-        )
-        if seed < 0 or base[j] < base[seed]:
+        pad[j] = speed * horizon + obstacles[2, j] + r_r + budget[j] + BOUND_MARGIN
+        low = math.hypot(obstacles[0, j], obstacles[1, j]) - pad[j]
+        if seed < 0 or low < least:
             seed = j
-    return base, seed
+            least = low
+    return pad, seed
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
-def _path_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, base, seed):  # type: ignore[no-untyped-def]
-    """The twin's ``path_clearance`` of path ``k``, skipping obstacles that cannot be nearest.
+@numba.njit(cache=True, nogil=True)
+def path_score(table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, pad, seed):  # type: ignore[no-untyped-def]
+    """The twin's ``path_clearance`` of path ``k`` rotated by (c, s), skipping far obstacles.
 
-    The obstacle with the least bound (``seed``) is measured first; any other whose bound
-    exceeds that clearance is strictly farther than the least clearance, so skipping it
-    changes neither the minimum nor which obstacle gives it (the same float, bit for bit).
+    The seed is measured first; any other obstacle farther from the path's enclosing circle
+    (rotated likewise) than the best clearance so far plus the circle's radius and its pad
+    cannot be nearer than that clearance, so it is skipped: the minimum is the same float.
     """
     if seed < 0:
         return math.inf
-    reach = 0.0
-    for i in range(n_steps):
-        h = math.hypot(table[k, i, 0], table[k, i, 1])
-        if h > reach:
-            reach = h
-    cut = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, seed)
-    best = math.inf
+    mx = circles[k, 0] * c - circles[k, 1] * s
+    my = circles[k, 0] * s + circles[k, 1] * c
+    rho = circles[k, 2]
+    best = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, seed)
     for j in range(obstacles.shape[1]):
         if j == seed:
-            clear = cut
-        elif base[j] - reach > cut:
             continue
-        else:
-            clear = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j)
+        reach = best + rho + pad[j]  # farther than this from the circle's centre: skip
+        dx = obstacles[0, j] - mx
+        dy = obstacles[1, j] - my
+        if reach < 0.0 or dx * dx + dy * dy > reach * reach:
+            continue
+        clear = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j)
         if clear < best:
             best = clear
     return best
 
 
 @numba.njit(cache=True, nogil=True)
-def danger_kernel(  # noqa: PLR0913
-    cobs: np.ndarray,  # (5, n) scan points (radius 0)
-    gobs: np.ndarray,  # (5, m) the guard's obstacles
-    D: float,
-    half: float,
-    table: np.ndarray,  # (directions, steps, 2): the paths driving on
-    step: float,
-    n_steps: int,
-    samples: int,
-    r_r: float,
-    margin: float,
-    guard: bool,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(C's danger lo, hi, the points inside C, the budgets, all danger lo, hi) of scan points.
-
-    The twins, in ``_fuzzy_vfh_plus_steer._direction``'s order: ``circle_danger`` (points
-    only), ``budgets``, ``guard_scores`` (with ``guard``), ``runs_below``, ``merge_sorted``.
-    """
+def c_points(cobs, D, half):  # type: ignore[no-untyped-def]
+    """(lo, hi, inside) of ``circle_danger`` for scan points: merged, and their indices."""
     n = cobs.shape[1]
     lo = np.empty(n)
     hi = np.empty(n)
     inside = np.empty(n, np.int64)
     ni = 0
-    for j in range(n):  # circle_danger: a point inside C is danger over its beam
+    for j in range(n):  # a point inside C is danger over its beam
         xj = cobs[0, j]
         yj = cobs[1, j]
         if xj * xj + yj * yj < D * xj:
@@ -170,6 +161,17 @@ def danger_kernel(  # noqa: PLR0913
             inside[ni] = j
             ni += 1
     nc = merge_sorted(lo, hi, ni)
+    return lo[:nc].copy(), hi[:nc].copy(), inside[:ni].copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def guard_danger(clo, chi, gobs, table, circles, step, n_steps, samples, r_r, margin, guard):  # type: ignore[no-untyped-def]
+    """(budgets, all danger lo, hi): C's intervals ``clo``/``chi`` merged with the guard's.
+
+    The twins, in ``_direction``'s order: ``budgets``, ``guard_scores`` (with ``guard``),
+    ``runs_below``, ``merge_sorted``.
+    """
+    nc = clo.shape[0]
     m = gobs.shape[1]
     budget = np.empty(m)
     for j in range(m):  # budgets
@@ -178,27 +180,46 @@ def danger_kernel(  # noqa: PLR0913
     dlo = np.empty(nc + samples + 1)
     dhi = np.empty(nc + samples + 1)
     for i in range(nc):
-        dlo[i] = lo[i]
-        dhi[i] = hi[i]
+        dlo[i] = clo[i]
+        dhi[i] = chi[i]
     nd = nc
     if guard:
         first = (samples - 1) // 2
         scores = np.empty(samples)
-        base, seed = _bounds(gobs, budget, r_r, n_steps * step)
+        pad, seed = pads(gobs, budget, r_r, n_steps * step)
         for k in range(samples):  # guard_scores
-            scores[k] = _path_clearance(
-                table, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0, base, seed
+            scores[k] = path_score(
+                table, circles, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0, pad, seed
             )
         nd = _runs_below(scores, samples, dlo, dhi, nd)
     nd = merge_sorted(dlo, dhi, nd)
-    return (
-        lo[:nc].copy(),
-        hi[:nc].copy(),
-        inside[:ni].copy(),
-        budget,
-        dlo[:nd].copy(),
-        dhi[:nd].copy(),
+    return budget, dlo[:nd].copy(), dhi[:nd].copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def danger_kernel(  # noqa: PLR0913
+    cobs: np.ndarray,  # (5, n) scan points (radius 0)
+    gobs: np.ndarray,  # (5, m) the guard's obstacles
+    D: float,
+    half: float,
+    table: np.ndarray,  # (directions, steps, 2): the paths driving on
+    circles: np.ndarray,  # (directions, 3): their enclosing circles
+    step: float,
+    n_steps: int,
+    samples: int,
+    r_r: float,
+    margin: float,
+    guard: bool,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(C's danger lo, hi, the points inside C, the budgets, all danger lo, hi) of scan points.
+
+    :func:`c_points` then :func:`guard_danger`.
+    """
+    lo, hi, inside = c_points(cobs, D, half)
+    budget, dlo, dhi = guard_danger(
+        lo, hi, gobs, table, circles, step, n_steps, samples, r_r, margin, guard
     )
+    return lo, hi, inside, budget, dlo, dhi
 
 
 @numba.njit(cache=True, nogil=True)
@@ -217,3 +238,56 @@ def _runs_below(scores, samples, lo, hi, k):  # type: ignore[no-untyped-def]
             k += 1
             run = -1
     return k
+
+
+@numba.njit(cache=True, nogil=True)
+def arc_speed_kernel(w, period, obstacles, speed, r_r, margin, steps):  # type: ignore[no-untyped-def]
+    """``arc_speed`` (twin, ``_fuzzy_vfh_plus_guard``): (speed [m/s], its factor).
+
+    The first of full, half and no speed whose arc over ``period`` [s], checked at
+    ``steps`` points, keeps ``margin`` [m]; none: the factor with the best clearance.
+    """
+    m = obstacles.shape[1]
+    budget = np.empty(m)
+    for j in range(m):  # budgets with the arc's margin
+        now = math.hypot(obstacles[0, j], obstacles[1, j]) - obstacles[2, j] - r_r - SLACK
+        budget[j] = margin if margin < now else now
+    best = -math.inf
+    best_k = 1.0
+    for k in (1.0, 0.5, 0.0):
+        v = speed * k
+        c = _arc_clearance(v, w, period, steps, obstacles, budget, r_r)
+        if c >= 0.0:
+            return v, k
+        if c > best:
+            best = c
+            best_k = k
+    return speed * best_k, best_k
+
+
+@numba.njit(cache=True, nogil=True)
+def _arc_clearance(v, w, period, steps, obstacles, budget, r_r):  # type: ignore[no-untyped-def]
+    best = math.inf
+    for j in range(obstacles.shape[1]):
+        xj = obstacles[0, j]
+        yj = obstacles[1, j]
+        vxj = obstacles[3, j]
+        vyj = obstacles[4, j]
+        low = math.inf
+        for i in range(1, steps + 1):
+            t = period * i / steps
+            if abs(w) > 1e-9:
+                px = v * math.sin(w * t) / w
+                py = v * (1.0 - math.cos(w * t)) / w
+            else:
+                px = v * t
+                py = 0.0
+            dx = px - (xj + vxj * t)
+            dy = py - (yj + vyj * t)
+            d2 = dx * dx + dy * dy
+            if d2 < low:
+                low = d2
+        c = math.sqrt(low) - obstacles[2, j] - r_r - budget[j]
+        if c < best:
+            best = c
+    return best

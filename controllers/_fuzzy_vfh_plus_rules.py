@@ -62,8 +62,8 @@ class SteerConfig:
         leave_margin: how much closer to the goal [m] than where steering at it last stopped
             the robot must be to steer at it again (Bug2's leaving rule).
         compiled: the guard's clearances through the numba kernel (False: the twin).
-        points: ``cobs`` are scan points (radius 0): with ``compiled`` the danger intervals
-            come from :func:`~controllers._fuzzy_vfh_plus_kernel.danger_kernel`.
+        points: ``cobs`` are scan points (radius 0): the compiled step computes C's danger
+            itself (:func:`~controllers._fuzzy_vfh_plus_kernel.c_points`).
     """
 
     r_r: float

@@ -21,10 +21,10 @@ points no circle explains). Bearings are relative to the heading. The steps
    if none passes, the direction all round with the best guard score (:func:`best_direction`).
 
 :func:`steer` chains them; the pure steps, :class:`SteerConfig` and :class:`Decision` live in
-:mod:`controllers._fuzzy_vfh_plus_rules`. With ``cfg.compiled`` the guard's clearances run in
-numba kernels, and in scan perception (``cfg.points``) so do steps 1-2
-(:func:`~controllers._fuzzy_vfh_plus_kernel.danger_kernel`) and the all-round choice
-(:func:`~controllers._fuzzy_vfh_plus_kernel.best_all_round_kernel`); the rest is plain Python.
+:mod:`controllers._fuzzy_vfh_plus_rules`. This is the readable twin of the direction part of
+the compiled step (:func:`controllers._fuzzy_vfh_plus_step_kernel.step_kernel`, called by
+``_fuzzy_vfh_plus_step.control_step``); with ``cfg.compiled`` only the guard's clearances
+go through numba (:func:`controllers._fuzzy_vfh_kernel.guard_path_clearances`).
 """
 
 from __future__ import annotations
@@ -39,7 +39,6 @@ from controllers._fuzzy_vfh_plus_guard import (
     budgets,
     guard_scores,
 )
-from controllers._fuzzy_vfh_plus_kernel import best_all_round_kernel, danger_kernel
 from controllers._fuzzy_vfh_plus_rules import (
     Decision,
     SteerConfig,
@@ -229,24 +228,16 @@ def _direction(  # noqa: PLR0913
 ) -> tuple:
     """(phi, lo, hi, mode, (dlo, dhi, budget, n in C), (vlo, vhi), speed factor): :func:`steer`."""
     n = _steps_to(goal_dist, cfg)
-    if cfg.compiled and cfg.points:  # the same steps in one kernel
-        out = danger_kernel(
-            cobs, gobs, D, cfg.half, tables[0], cfg.step, n, cfg.samples, cfg.r_r, cfg.margin,
-            cfg.guard,
-        )  # fmt: skip
-        clo, chi, inside, dlo, dhi = (out[i].tolist() for i in (0, 1, 2, 4, 5))
-        budget = out[3]
-    else:
-        (clo, chi), inside = circle_danger(cobs, D, cfg.half)
-        budget = budgets(gobs, cfg.r_r, cfg.margin)
-        pairs = list(zip(clo, chi, strict=True))
-        if cfg.guard:
-            scores = guard_scores(
-                tables[0], cfg.step, n, cfg.samples, gobs, budget, cfg.r_r, cfg.compiled
-            )
-            glo, ghi = runs_below(scores, cfg.samples)
-            pairs += list(zip(glo, ghi, strict=True))
-        dlo, dhi = merge_sorted(pairs)
+    (clo, chi), inside = circle_danger(cobs, D, cfg.half)
+    budget = budgets(gobs, cfg.r_r, cfg.margin)
+    pairs = list(zip(clo, chi, strict=True))
+    if cfg.guard:
+        scores = guard_scores(
+            tables[0], cfg.step, n, cfg.samples, gobs, budget, cfg.r_r, cfg.compiled
+        )
+        glo, ghi = runs_below(scores, cfg.samples)
+        pairs += list(zip(glo, ghi, strict=True))
+    dlo, dhi = merge_sorted(pairs)
     danger = (dlo, dhi, budget, len(clo))
     nan = math.nan
     band = cfg.goal_slack if cfg.keep else 0.0
@@ -308,10 +299,6 @@ def best_all_round(  # noqa: PLR0913
     The directions are fixed in the world (every 2 pi / directions, offset by ``grid`` [rad]
     relative to the heading), so that turning on the spot does not move them.
     """
-    if cfg.compiled:
-        return best_all_round_kernel(
-            tables[1], cfg.step, n, gobs, budget, cfg.r_r, grid, target, cfg.goal_slack
-        )
     m_all = tables.shape[1]
     step = 2.0 * math.pi / m_all
     bearings = [

@@ -49,11 +49,13 @@ from controllers._fuzzy_vfh_common import (
     relative_bearing,
 )
 from controllers._fuzzy_vfh_intervals import TIE_BREAKS
-from controllers._fuzzy_vfh_plus_guard import arc_speed, guard_tables, yield_factors
-from controllers._fuzzy_vfh_plus_steer import SteerConfig, steer
+from controllers._fuzzy_vfh_plus_guard import guard_tables, yield_factors
+from controllers._fuzzy_vfh_plus_rules import SteerConfig
+from controllers._fuzzy_vfh_plus_step import Limits, Step, control_step, limit_yaw, make_plan
 from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, disc_obstacles, scan_obstacles
 from controllers.fuzzy import SingletonFIS
 from navsim.control import Command, ControllerInfo, Observation, RangeScan
+from navsim.geometry import Pose
 from navsim.specs import RobotSpec
 
 __all__ = ["FuzzyVFHPlus", "Params"]
@@ -112,9 +114,10 @@ class Params(PaperParams):
         track_gate: largest distance between a predicted and a fitted centre [m]; None: r_r/4.
         track_smoothing: weight of a new velocity measurement [-].
         track_deadband: speeds below this count as 0 [m/s]; None: 2 % of the speed.
-        compiled: the guard's clearances through the numba kernel
-            :func:`controllers._fuzzy_vfh_kernel.guard_path_clearances`; False: through its
-            twin (bitwise-equal episodes; not recorded). The rest is plain Python.
+        compiled: each step's decision through the numba kernel
+            :func:`controllers._fuzzy_vfh_plus_step_kernel.step_kernel` (and, in scan
+            perception, the tracker's :func:`controllers._fuzzy_vfh_plus_track_kernel.track_scan_kernel`);
+            False: through their readable twins (bitwise-equal episodes; not recorded).
     """
 
     guard: bool = True
@@ -226,10 +229,23 @@ class FuzzyVFHPlus:
         self._grid_step = 2 * math.pi / n_dirs
         factors = yield_factors(p.yield_speed) if p.yield_to_movers else ()
         slow_steps = max(1, int(round(p.yield_horizon / p.guard_step)))
-        self._tables, self._yields = guard_tables(
+        self._limits = Limits(
+            p.limit_yaw_rate, p.yaw_rate_limit, p.limit_yaw_accel, p.yaw_accel_limit, p.arc_check,
+            self._arc_margin,
+        )  # fmt: skip
+        tables, yields = guard_tables(
             self._step, n_dirs, self._n_steps, self._speed, self._yaw_law, p.turn_first, factors,
             slow_steps,
         )  # fmt: skip
+        cfg = SteerConfig(
+            r, p.width_margin * r, self._margin, 0.0, TIE_BREAKS.index(p.tie_break),
+            p.selection == "target", p.guard, p.go_straight, p.ray_to_goal, p.keep_interval,
+            p.aim_margin if p.aim_goal_side else math.nan, p.guard_samples, self._step,
+            self._n_steps, self._speed, p.turn_first, p.goal_slack, p.leave_margin, p.compiled,
+            p.perception == "scan",
+        )  # fmt: skip
+        self._plan = make_plan(cfg, self._limits, self._fis, tables, yields)
+        self._tables = tables
         self._angles: np.ndarray | None = None
         self._tracks = np.zeros((0, TRACK_COLUMNS))
         self._t_prev = math.nan
@@ -291,7 +307,7 @@ class FuzzyVFHPlus:
 
     def _yaw_law(self, err: float, w_prev: float) -> float:
         """The fuzzy controller and the yaw limits, for the guard's predicted paths."""
-        return self._limit(self._fis(err), w_prev, self.params.guard_step)
+        return limit_yaw(self._fis(err), w_prev, self.params.guard_step, self._limits)
 
     # ------------------------------------------------------------------ control
     def act(self, observation: Observation) -> Command:
@@ -313,74 +329,47 @@ class FuzzyVFHPlus:
         if math.hypot(pose.x - self._held_at[0], pose.y - self._held_at[1]) > p.hold_distance:
             self._held = math.nan  # held long enough: choose again
         held = (self._held - pose.theta + math.pi) % (2 * math.pi) - math.pi
-        cfg = SteerConfig(
-            self._r_r, p.width_margin * self._r_r, self._margin, half,
-            TIE_BREAKS.index(p.tie_break), p.selection == "target", p.guard, p.go_straight,
-            p.ray_to_goal, p.keep_interval,
-            p.aim_margin if p.aim_goal_side else math.nan, p.guard_samples, self._step,
-            self._n_steps, self._speed, p.turn_first, p.goal_slack, p.leave_margin, p.compiled,
-            p.perception == "scan",
+        state = (
+            target, goal_dist, D, half, held, self._straight, self._blocked, self._held_spot,
+            self._hit, pose.theta % self._grid_step,
         )  # fmt: skip
-        dec = steer(
-            cobs, gobs, self._tables, target, goal_dist, D, held, self._straight, cfg,
-            self._blocked, self._held_spot, self._hit, pose.theta % self._grid_step, self._yields,
-        )  # fmt: skip
-        straight = dec.mode in (1, 5)
+        st = control_step(self._plan, cobs, gobs, state, obs.w, period, p.compiled)
+        self._remember(st, pose, goal_dist)
+        self._last = (pose.x, pose.y, pose.theta, D, st)
+        return Command(
+            st.v,
+            st.w,
+            {
+                "alpha_d": (pose.theta + st.phi + math.pi) % (2 * math.pi) - math.pi,
+                "phi": st.phi,
+                "interval_lo": st.lo,
+                "interval_hi": st.hi,
+                "n_danger": float(st.n_danger),
+                "mode": float(st.mode),
+                "w_fis": st.w_fis,
+                "speed_scale": st.scale,
+                "yield_factor": st.factor,
+            },
+        )
+
+    def _remember(self, st: Step, pose: Pose, goal_dist: float) -> None:
+        """The hysteresis state for the next step: goal steering, C engaged, the held direction."""
+        straight = st.mode in (1, 5)
         if self._straight and not straight:
             self._hit = goal_dist  # steering at the goal stopped here
         elif straight:
             self._hit = math.nan
         self._straight = straight
-        self._engaged = dec.engaged
-        if dec.mode in (2, 3):
-            self._held, self._held_at = pose.theta + dec.phi, (pose.x, pose.y)
-            self._held_spot = dec.turn_first
-        elif dec.mode < 2 or dec.mode == 5:
+        self._engaged = st.n_danger > 0
+        if st.mode in (2, 3):
+            self._held, self._held_at = pose.theta + st.phi, (pose.x, pose.y)
+            self._held_spot = st.turn_first
+        elif st.mode < 2 or st.mode == 5:
             self._held = math.nan
-        spot = dec.turn_first and abs(dec.phi) > p.turn_first
-        w_fis = self._fis(dec.phi)
-        w = self._limit(w_fis, obs.w, period)
-        if spot:
-            v, scale = 0.0, 0.0
-        else:
-            v, scale = self._arc(w, period, gobs, self._speed * dec.speed)
-        self._blocked = scale == 0.0 and not spot
+        spot = st.turn_first and abs(st.phi) > self.params.turn_first
+        self._blocked = st.scale == 0.0 and not spot
         if self._blocked:
             self._held = math.nan
-        self._last = (pose.x, pose.y, pose.theta, D, dec)
-        return Command(
-            v,
-            w,
-            {
-                "alpha_d": (pose.theta + dec.phi + math.pi) % (2 * math.pi) - math.pi,
-                "phi": dec.phi,
-                "interval_lo": dec.lo,
-                "interval_hi": dec.hi,
-                "n_danger": float(dec.n_danger),
-                "mode": float(dec.mode),
-                "w_fis": w_fis,
-                "speed_scale": scale,
-                "yield_factor": dec.speed,
-            },
-        )
-
-    def _limit(self, w: float, w_prev: float, period: float) -> float:
-        """The yaw-rate and yaw-acceleration limits [rad/s]."""
-        p = self.params
-        if p.limit_yaw_rate:
-            w = max(-p.yaw_rate_limit, min(p.yaw_rate_limit, w))
-        if p.limit_yaw_accel:
-            dw = p.yaw_accel_limit * period
-            w = max(w_prev - dw, min(w_prev + dw, w))
-        return w
-
-    def _arc(
-        self, w: float, period: float, obstacles: np.ndarray, speed: float
-    ) -> tuple[float, float]:
-        """The speed [m/s] up to ``speed`` (and its factor) whose arc over the period is clear."""
-        if not self.params.arc_check or obstacles.shape[1] == 0:
-            return speed, 1.0
-        return arc_speed(speed, w, period, obstacles, self._r_r, self._arc_margin)
 
     def overlay(self) -> list:
         """Circle C, danger/vacant/chosen intervals as wedges and alpha_d as an arrow."""

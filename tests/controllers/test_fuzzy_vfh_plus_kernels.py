@@ -40,6 +40,7 @@ def _controller() -> FuzzyVFHPlus:
 
 CTRL = _controller()
 TABLES = CTRL._tables
+CIRCLES = CTRL._plan.circles
 GEOM = np.ascontiguousarray(np.stack([ANGLES, np.cos(ANGLES), np.sin(ANGLES), ANGLES, ANGLES]))
 coord = st.floats(-0.2, 0.2, allow_nan=False)
 speed = st.floats(-0.1, 0.1, allow_nan=False)
@@ -114,7 +115,9 @@ def test_danger_kernel_equals_the_twin_steps_bit_for_bit(r, items, n, guard_on, 
     if items:
         gobs = np.hstack([gobs, np.array(items, dtype=float).T])
     margin = 0.1 * R_R
-    got = kernel.danger_kernel(cobs, gobs, D, half, TABLES[0], 0.05, n, 37, R_R, margin, guard_on)
+    got = kernel.danger_kernel(
+        cobs, gobs, D, half, TABLES[0], CIRCLES[0], 0.05, n, 37, R_R, margin, guard_on
+    )
     (clo, chi), inside = circle_danger(cobs, D, half)
     budget = guard.budgets(gobs, R_R, margin)
     pairs = list(zip(clo, chi, strict=True))
@@ -149,7 +152,9 @@ class _Scan:
 def test_best_all_round_kernel_equals_the_twin_bit_for_bit(items, grid, prefer, n, slack):
     obs = np.array(items, dtype=float).T.reshape(5, len(items)).copy()
     budget = guard.budgets(obs, R_R, 0.1 * R_R)
-    got = kernel.best_all_round_kernel(TABLES[1], 0.05, n, obs, budget, R_R, grid, prefer, slack)
+    got = kernel.best_all_round_kernel(
+        TABLES[1], CIRCLES[1], 0.05, n, obs, budget, R_R, grid, prefer, slack
+    )
     cfg = _cfg(slack)
     want = best_all_round(TABLES, n, obs, budget, prefer, grid, cfg)
     assert np.float64(got).tobytes() == np.float64(want).tobytes()
