@@ -27,6 +27,7 @@ from collections.abc import Callable
 import numpy as np
 
 from controllers._fuzzy_vfh_kernel import guard_path_clearances
+from controllers._fuzzy_vfh_plus_kernel import CHUNK
 
 #: Speed factors the arc check tries, in order.
 ARC_SPEEDS = (1.0, 0.5, 0.0)
@@ -74,21 +75,26 @@ def path_table(  # noqa: PLR0913
     return table
 
 
-def path_circles(table: np.ndarray) -> np.ndarray:
-    """Per path of ``table`` (directions, steps, 2) a circle holding all its points [m].
+def path_circles(table: np.ndarray, chunk: int = CHUNK) -> np.ndarray:
+    """Per path of ``table`` (directions, steps, 2) circles holding its points [m].
 
-    Rows (centre x, centre y, radius): the centre of the points' bounding box and the
-    largest distance of a point from it, widened by a rounding allowance. The compiled
-    guard skips an obstacle too far from a path's circle to be its nearest
-    (:func:`controllers._fuzzy_vfh_plus_kernel.path_score`).
+    Returns (directions, 1 + ceil(steps / chunk), 3): rows (centre x, centre y, radius),
+    first the circle of all the path's points, then one per ``chunk`` successive points;
+    each centred on its points' bounding box, its radius their largest distance from the
+    centre, widened by a rounding allowance. The compiled guard skips what lies too far
+    from an obstacle (:func:`controllers._fuzzy_vfh_plus_kernel.path_score`).
 
-    >>> path_circles(np.array([[[0.0, 0.0], [0.02, 0.0]]])).round(9).tolist()
-    [[0.01, 0.0, 0.01]]
+    >>> path_circles(np.array([[[0.0, 0.0], [0.02, 0.0], [0.04, 0.0]]]), 2).round(9).tolist()
+    [[[0.02, 0.0, 0.02], [0.01, 0.0, 0.01], [0.04, 0.0, 0.0]]]
     """
-    centre = 0.5 * (table.min(axis=1) + table.max(axis=1))
-    off = table - centre[:, None, :]
-    rho = np.hypot(off[..., 0], off[..., 1]).max(axis=1)
-    return np.ascontiguousarray(np.column_stack([centre, rho * (1.0 + 1e-9) + 1e-12]))
+    parts = [table] + [table[:, a : a + chunk] for a in range(0, table.shape[1], chunk)]
+    out = np.empty((table.shape[0], len(parts), 3))
+    for q, pts in enumerate(parts):
+        centre = 0.5 * (pts.min(axis=1) + pts.max(axis=1))
+        off = pts - centre[:, None, :]
+        out[:, q, :2] = centre
+        out[:, q, 2] = np.hypot(off[..., 0], off[..., 1]).max(axis=1) * (1.0 + 1e-9) + 1e-12
+    return out
 
 
 def yield_factors(speed: float) -> tuple[float, ...]:

@@ -19,11 +19,14 @@ The scan's tracking has its own kernel module, :mod:`controllers._fuzzy_vfh_plus
   on the spot, and the one ``best_direction`` picks; twin
   :func:`controllers._fuzzy_vfh_plus_steer.best_all_round` with ``compiled=False``.
 
-The scores skip obstacles that cannot be the nearest: every path of a table lies in a circle
-(``circles``, :func:`controllers._fuzzy_vfh_plus_guard.path_circles`, per episode), so an
-obstacle farther from it than the best clearance so far plus its radius, its reach over the
-horizon and its budget cannot give a smaller clearance. The minimum is the same float, bit
-for bit (the bound carries :data:`BOUND_MARGIN` for rounding). ``cache=True`` keeps the
+The scores skip what cannot be the nearest: every path of a table, and each run of
+:data:`CHUNK` of its points, lies in a circle (``circles``,
+:func:`controllers._fuzzy_vfh_plus_guard.path_circles`, per episode), so an obstacle (or a
+run) farther from it than the best clearance so far plus the circle's radius, the
+obstacle's radius, its reach over the horizon and its budget cannot give a smaller
+clearance. The squared distances leave out what cannot change them (a rotation by exactly
+0, the motion of a static obstacle: a zero's sign at most). The minimum is the same float,
+bit for bit (the bounds carry :data:`BOUND_MARGIN` for rounding). ``cache=True`` keeps the
 compiled code on disk.
 """
 
@@ -34,7 +37,7 @@ import math
 import numba
 import numpy as np
 
-from controllers._fuzzy_shared_kernel import merge_sorted, obstacle_clearance
+from controllers._fuzzy_shared_kernel import merge_sorted
 
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi
@@ -43,6 +46,8 @@ TWO_PI = 2.0 * math.pi
 SLACK = 1e-4
 #: Rounding allowance [m] of the lower bounds that let the guard skip far obstacles.
 BOUND_MARGIN = 1e-9
+#: Points of a path per enclosing circle after the first (``path_circles``' chunk).
+CHUNK = 6
 #: Near-tie of the best guard score when no direction is safe [m] (as ``best_direction``).
 NEAR_TIE = 5e-4
 
@@ -125,10 +130,13 @@ def path_score(table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, p
     """
     if seed < 0:
         return math.inf
-    mx = circles[k, 0] * c - circles[k, 1] * s
-    my = circles[k, 0] * s + circles[k, 1] * c
-    rho = circles[k, 2]
-    best = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, seed)
+    mx = circles[k, 0, 0] * c - circles[k, 0, 1] * s
+    my = circles[k, 0, 0] * s + circles[k, 0, 1] * c
+    rho = circles[k, 0, 2]
+    front = c == 1.0 and s == 0.0  # not rotated
+    best = _clearance(
+        table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, seed, front, pad, math.inf
+    )
     for j in range(obstacles.shape[1]):
         if j == seed:
             continue
@@ -137,10 +145,74 @@ def path_score(table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, p
         dy = obstacles[1, j] - my
         if reach < 0.0 or dx * dx + dy * dy > reach * reach:
             continue
-        clear = obstacle_clearance(table, k, step, n_steps, obstacles, budget, r_r, c, s, j)
+        clear = _clearance(
+            table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, j, front, pad, best
+        )
         if clear < best:
             best = clear
     return best
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _clearance(table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, j, front, pad, best):  # type: ignore[no-untyped-def]
+    """``obstacle_clearance`` of obstacle ``j``, or a value above ``best`` if it is above it.
+
+    The points are taken ``CHUNK`` at a time; a chunk whose circle (``circles[k, 1 + q]``,
+    rotated by (c, s)) is farther from the obstacle than ``best`` plus the circle's radius
+    and the obstacle's pad holds no point nearer than ``best``, so it is skipped: the least
+    squared distance is the whole path's whenever that is below ``best``.
+    """
+    xj = obstacles[0, j]
+    yj = obstacles[1, j]
+    static = obstacles[3, j] == 0.0 and obstacles[4, j] == 0.0
+    extra = best + pad[j]
+    low = math.inf
+    for q in range(circles.shape[1] - 1):
+        i0 = q * CHUNK
+        if i0 >= n_steps:
+            break
+        i1 = i0 + CHUNK if i0 + CHUNK < n_steps else n_steps
+        reach = extra + circles[k, q + 1, 2]
+        mx = circles[k, q + 1, 0]
+        my = circles[k, q + 1, 1]
+        if not front:
+            mx, my = mx * c - my * s, mx * s + my * c
+        ex = xj - mx
+        ey = yj - my
+        if reach < 0.0 or ex * ex + ey * ey > reach * reach:
+            continue  # no point of this chunk is nearer than best
+        low = _chunk_low(table, k, i0, i1, step, obstacles, j, c, s, front, static, low)
+    return math.sqrt(low) - obstacles[2, j] - r_r - budget[j]
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _chunk_low(table, k, i0, i1, step, obstacles, j, c, s, front, static, low):  # type: ignore[no-untyped-def]
+    """The least squared distance of points ``i0 .. i1 - 1`` to obstacle ``j``, and ``low``.
+
+    ``obstacle_clearance``'s squared distances, with what cannot change them left out: not
+    rotated (``front``: c = 1, s = 0), ``px * c - py * s`` is ``px`` but for a zero's sign;
+    ``static``, ``x + vx * t`` is ``x`` likewise; a zero's sign cannot change dx^2 + dy^2.
+    """
+    xj = obstacles[0, j]
+    yj = obstacles[1, j]
+    vxj = obstacles[3, j]
+    vyj = obstacles[4, j]
+    for i in range(i0, i1):
+        px = table[k, i, 0]
+        py = table[k, i, 1]
+        if not front:
+            px, py = px * c - py * s, px * s + py * c
+        if static:
+            dx = px - xj
+            dy = py - yj
+        else:
+            t = (i + 1) * step
+            dx = px - (xj + vxj * t)
+            dy = py - (yj + vyj * t)
+        d2 = dx * dx + dy * dy
+        if d2 < low:
+            low = d2
+    return low
 
 
 @numba.njit(cache=True, nogil=True)

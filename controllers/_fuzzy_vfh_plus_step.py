@@ -108,7 +108,7 @@ def make_plan(
         slow_circles = np.ascontiguousarray(np.stack([path_circles(t) for t in slow]))
     else:
         slow = np.zeros((0, tables.shape[1], 1, 2))
-        slow_circles = np.zeros((0, tables.shape[1], 3))
+        slow_circles = np.zeros((0, tables.shape[1], 1, 3))
     factors = np.array([k for k, _ in yields], dtype=float)
     rows = np.array(
         [fis.centres, [-0.5 / (sg * sg) for sg in fis.sigmas], fis.outputs], dtype=float
