@@ -12,7 +12,9 @@ otherwise its readable twin (:func:`step_twin`) chains the steps in Python:
 4. the speed: zero while turning on the spot, else the arc check's
    (:func:`~controllers._fuzzy_vfh_plus_guard.arc_speed`).
 
-Both give the same :class:`Step`, bit for bit (``tests/controllers/test_fuzzy_vfh_plus_step.py``).
+:func:`scan_control_step` starts from the range scan itself: the tracker and the step in one
+kernel call (:func:`controllers._fuzzy_vfh_plus_scan_kernel.scan_step_kernel`), or their
+twins. Both ways give the same :class:`Step`, bit for bit (``tests/controllers/test_fuzzy_vfh_plus_step.py``).
 What stays fixed over an episode is a :class:`StepPlan` (:func:`make_plan`), which also
 packs it for the kernel (:func:`config_array`).
 """
@@ -27,10 +29,22 @@ import numpy as np
 from controllers import _fuzzy_vfh_plus_step_kernel as K
 from controllers._fuzzy_vfh_plus_guard import arc_speed, path_circles
 from controllers._fuzzy_vfh_plus_rules import SteerConfig, circle_danger
+from controllers._fuzzy_vfh_plus_scan_kernel import scan_step_kernel
 from controllers._fuzzy_vfh_plus_steer import Yields, steer
+from controllers._fuzzy_vfh_plus_track import scan_obstacles
 from controllers.fuzzy import SingletonFIS
 
-__all__ = ["Limits", "Step", "StepPlan", "config_array", "control_step", "limit_yaw", "make_plan"]
+__all__ = [
+    "Limits",
+    "Step",
+    "StepPlan",
+    "config_array",
+    "control_step",
+    "limit_yaw",
+    "make_plan",
+    "scan_control_step",
+    "unpack",
+]
 
 EMPTY = np.empty(0)
 EMPTY_INDEX = np.empty(0, np.int64)
@@ -194,6 +208,56 @@ def control_step(  # noqa: PLR0913
         plan.slow_circles, plan.factors, plan.fis_rows, plan.config, target, goal_dist, D,
         half, held, straight, blocked, spot, hit, grid, w_prev, period,
     )  # fmt: skip
+    return unpack(out)
+
+
+def scan_control_step(  # noqa: PLR0913
+    plan: StepPlan,
+    scan: tuple[np.ndarray, np.ndarray, float, bool],
+    pose: tuple[float, float, float],
+    tracking: tuple[np.ndarray, float, tuple[float, ...], tuple[float, ...], bool],
+    state: tuple[float, float, float, float, float, bool, bool, bool, float, float],
+    w_prev: float,
+    period: float,
+    compiled: bool = True,
+) -> tuple[Step, np.ndarray]:
+    """One scan-perception step from the scan itself: (the :class:`Step`, the new tracks).
+
+    Args:
+        plan: the episode's fixed inputs.
+        scan: (ranges [m], the ray geometry of ``ray_geometry``, the range [m], the scan
+            covers 360 deg).
+        pose: the robot's x, y [m] and heading [rad].
+        tracking: (the previous tracks, the time since the last scan [s], the tracker's
+            (sensor x, y, gap, tolerance) and (largest radius, gate, smoothing, deadband),
+            ``velocities``), as ``_fuzzy_vfh_plus_track.scan_obstacles`` takes them.
+        state: as :func:`control_step`.
+        w_prev: the robot's yaw rate now [rad/s].
+        period: the control period [s].
+        compiled: one call of
+            :func:`controllers._fuzzy_vfh_plus_scan_kernel.scan_step_kernel`; False: the
+            tracker's twins, then :func:`step_twin`.
+    """
+    r, geom, max_range, closed = scan
+    prev, dt, shape, filt, velocities = tracking
+    if not compiled:
+        pts, tracks, gobs = scan_obstacles(
+            r, geom, max_range, pose, closed, prev, dt, shape, filt, False
+        )
+        if not velocities:
+            pts[3:] = 0.0
+            gobs[3:] = 0.0
+        return step_twin(plan, pts, gobs, state, w_prev, period), tracks
+    out, tracks = scan_step_kernel(
+        r, geom[1], geom[2], *shape[:2], max_range, *pose, closed, prev, dt, *shape[2:], *filt,
+        velocities, plan.tables, plan.circles, plan.slow, plan.slow_circles, plan.factors,
+        plan.fis_rows, plan.config, *state, w_prev, period,
+    )  # fmt: skip
+    return unpack(out), tracks
+
+
+def unpack(out: np.ndarray) -> Step:
+    """The :class:`Step` of the kernel's packed result."""
     r = out.tolist()
     a = K.N_OUT
     b = a + int(r[K.N_MERGED])

@@ -51,8 +51,15 @@ from controllers._fuzzy_vfh_common import (
 from controllers._fuzzy_vfh_intervals import TIE_BREAKS
 from controllers._fuzzy_vfh_plus_guard import guard_tables, yield_factors
 from controllers._fuzzy_vfh_plus_rules import SteerConfig
-from controllers._fuzzy_vfh_plus_step import Limits, Step, control_step, limit_yaw, make_plan
-from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, disc_obstacles, scan_obstacles
+from controllers._fuzzy_vfh_plus_step import (
+    Limits,
+    Step,
+    control_step,
+    limit_yaw,
+    make_plan,
+    scan_control_step,
+)
+from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, disc_obstacles
 from controllers.fuzzy import SingletonFIS
 from navsim.control import Command, ControllerInfo, Observation, RangeScan
 from navsim.geometry import Pose
@@ -267,43 +274,42 @@ class FuzzyVFHPlus:
             self._closed = bool(a.size > 1 and (a[-1] - a[0]) + 2 * self._half > 2 * math.pi - 1e-9)
         return self._geom, self._half
 
-    def _obstacles(
-        self, obs: Observation, D: float, dt: float
-    ) -> tuple[np.ndarray, np.ndarray, float]:
-        """(C's obstacles, the guard's obstacles, half a beam [rad]), each (5, n) robot frame."""
-        p = self.params
-        pose = obs.pose
-        if p.perception == "discs":
-            if obs.discs is None:
-                raise PerceptionError(
-                    "fuzzy-vfh+ perception='discs' needs obs.discs, but the scenario declares "
-                    "no disc_detector (add one to the scenario, or use perception=scan)"
-                )
-            out = disc_obstacles(obs.discs, (pose.x, pose.y, pose.theta), p.velocities)
-            return out, out, 0.0
-        scan = obs.scan
-        if scan is None:
+    def _beam_half(self, obs: Observation, D: float) -> float:
+        """Half a beam [rad] (0 with discs); in scan perception the ray geometry is updated."""
+        if self.params.perception == "discs":
+            return 0.0
+        if obs.scan is None:
             raise PerceptionError("fuzzy-vfh+ perception='scan' needs a range scan")
-        geom, half = self._geometry(scan, D)
-        ox, oy = scan.origin
-        xyt = (pose.x, pose.y, pose.theta)
-        pts, tracks, gobs = scan_obstacles(
-            scan.ranges,
-            geom,
-            scan.max_range,
-            xyt,
-            self._closed,
-            self._tracks,
-            dt,
-            (ox, oy, *self._track_shape),
-            self._track_filt,
+        return self._geometry(obs.scan, D)[1]
+
+    def _discs(self, obs: Observation) -> np.ndarray:
+        """The detected discs as obstacles (5, n), robot frame (C's and the guard's)."""
+        if obs.discs is None:
+            raise PerceptionError(
+                "fuzzy-vfh+ perception='discs' needs obs.discs, but the scenario declares "
+                "no disc_detector (add one to the scenario, or use perception=scan)"
+            )
+        pose = obs.pose
+        return disc_obstacles(obs.discs, (pose.x, pose.y, pose.theta), self.params.velocities)
+
+    def _control(self, obs: Observation, dt: float, state: tuple, period: float) -> Step:
+        """The control step: from the scan (tracker and step), or from the detected discs."""
+        p = self.params
+        if p.perception == "discs":
+            ob = self._discs(obs)
+            return control_step(self._plan, ob, ob, state, obs.w, period, p.compiled)
+        scan, pose = obs.scan, obs.pose
+        st, self._tracks = scan_control_step(
+            self._plan,
+            (scan.ranges, self._geom, scan.max_range, self._closed),
+            (pose.x, pose.y, pose.theta),
+            (self._tracks, dt, (*scan.origin, *self._track_shape), self._track_filt, p.velocities),
+            state,
+            obs.w,
+            period,
             p.compiled,
         )
-        self._tracks = tracks
-        if not p.velocities:
-            pts[3:] = 0.0
-            gobs[3:] = 0.0
-        return pts, gobs, half
+        return st
 
     def _yaw_law(self, err: float, w_prev: float) -> float:
         """The fuzzy controller and the yaw limits, for the guard's predicted paths."""
@@ -321,7 +327,7 @@ class FuzzyVFHPlus:
         period = p.control_period or (dt if dt > 0.0 else FIRST_PERIOD)
         self._t_prev = obs.time
         D = circle_diameter(p, self._r_r, obs.scan, "fuzzy-vfh+")
-        cobs, gobs, half = self._obstacles(obs, D, dt)
+        half = self._beam_half(obs, D)
         if p.c_hysteresis and self._engaged:
             D *= 1.0 + p.c_hysteresis_ratio
         target = relative_bearing(pose.x, pose.y, pose.theta, obs.goal.x, obs.goal.y)
@@ -333,7 +339,7 @@ class FuzzyVFHPlus:
             target, goal_dist, D, half, held, self._straight, self._blocked, self._held_spot,
             self._hit, pose.theta % self._grid_step,
         )  # fmt: skip
-        st = control_step(self._plan, cobs, gobs, state, obs.w, period, p.compiled)
+        st = self._control(obs, dt, state, period)
         self._remember(st, pose, goal_dist)
         self._last = (pose.x, pose.y, pose.theta, D, st)
         return Command(

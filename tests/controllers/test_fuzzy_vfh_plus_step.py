@@ -6,7 +6,8 @@
 and discs (static and moving), every per-step state (held direction, steering at the goal
 before, the arc check's stop, the turn on the spot, Bug2's hit distance, the grid offset,
 the previous yaw rate, the period), with every fix on and with each of the switches the step
-reads off. Also the compiled arc check against ``arc_speed``, the packed configuration's
+reads off; and from the raw scan (tracker and step in one kernel call) against the tracker's
+twins and the step's. Also the compiled arc check against ``arc_speed``, the packed configuration's
 slots, and a static and a dynamic episode run both ways.
 """
 
@@ -24,7 +25,7 @@ from controllers import _fuzzy_vfh_plus_step_kernel as K
 from controllers._fuzzy_vfh_common import ray_geometry
 from controllers._fuzzy_vfh_plus_guard import arc_speed
 from controllers._fuzzy_vfh_plus_kernel import arc_speed_kernel
-from controllers._fuzzy_vfh_plus_step import Step, config_array, control_step
+from controllers._fuzzy_vfh_plus_step import Step, config_array, control_step, scan_control_step
 from controllers._fuzzy_vfh_plus_track import disc_obstacles, scan_obstacles
 from controllers.fuzzy_vfh_plus import FuzzyVFHPlus, Params
 from navsim.checks import profile_robot, profile_sensor
@@ -171,6 +172,40 @@ def test_episodes_are_identical_through_the_kernel_or_the_twin(scenario, percept
     ]
     a, b = (r.trajectory.drop(columns="act_time") for r in runs)
     assert a.equals(b) and runs[0].outcome == runs[1].outcome
+
+
+track = st.tuples(coord, coord, speed, speed, st.floats(0.01, 0.03))
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    r=scans("khepera", 0.3, 3.5),
+    prev=st.lists(track, max_size=4),
+    pose=st.tuples(coord, coord, st.floats(-math.pi, math.pi)),
+    dt=st.sampled_from([0.0, 0.05]),
+    s=state,
+    velocities=st.booleans(),
+)
+def test_the_scan_kernel_equals_the_tracker_and_step_twins(r, prev, pose, dt, s, velocities):
+    ctrl = PLANS["scan", 0]
+    geom, half, _ = ray_geometry(_Scan(r), s[2])
+    target, goal_dist, D, held, straight, blocked, spot, hit, grid, w_prev, period = s
+    args = (target, goal_dist, D, half, held, straight, blocked, spot, hit, grid)
+    tracking = (
+        np.array(prev, dtype=float).reshape(-1, 5),
+        dt,
+        (0.0, 0.0, *ctrl._track_shape),
+        ctrl._track_filt,
+        velocities,
+    )
+    got, want = (
+        scan_control_step(
+            ctrl._plan, (r, geom, SENSOR.max_range, True), pose, tracking, args, w_prev, period, c
+        )
+        for c in (True, False)
+    )
+    assert _same(got[0], want[0]), (got[0], want[0])
+    assert got[1].shape == want[1].shape and got[1].tobytes() == want[1].tobytes()
 
 
 class _Scan:
