@@ -230,14 +230,7 @@ def _direction(  # noqa: PLR0913
     n = _steps_to(goal_dist, cfg)
     (clo, chi), inside = circle_danger(cobs, D, cfg.half)
     budget = budgets(gobs, cfg.r_r, cfg.margin)
-    pairs = list(zip(clo, chi, strict=True))
-    if cfg.guard:
-        scores = guard_scores(
-            tables[0], cfg.step, n, cfg.samples, gobs, budget, cfg.r_r, cfg.compiled
-        )
-        glo, ghi = runs_below(scores, cfg.samples)
-        pairs += list(zip(glo, ghi, strict=True))
-    dlo, dhi = merge_sorted(pairs)
+    dlo, dhi = _all_danger(clo, chi, gobs, budget, tables, n, cfg)
     danger = (dlo, dhi, budget, len(clo))
     nan = math.nan
     band = cfg.goal_slack if cfg.keep else 0.0
@@ -246,21 +239,10 @@ def _direction(  # noqa: PLR0913
         phi = best_all_round(tables, n, gobs, budget, target, grid, cfg)
         return phi, nan, nan, 3, danger, ([], []), 1.0
     leave = straight or not goal_dist >= hit_dist - cfg.leave_margin  # Bug2's leaving rule
-    if (
-        cfg.go_straight
-        and leave
-        and goal_is_clear(target, goal_dist, gobs, budget, tables, cfg, slack)
-    ):
-        return target, nan, nan, 1, danger, ([], []), 1.0
-    if (
-        cfg.go_straight
-        and leave
-        and yields
-        and _movers_block(target, goal_dist, gobs, budget, tables, cfg, slack)
-    ):
-        for factor, slow in yields:  # does a slower speed let the movers pass?
-            if goal_is_clear(target, goal_dist, gobs, budget, slow, cfg, slack, factor):
-                return target, nan, nan, 5, danger, ([], []), factor
+    if cfg.go_straight and leave:
+        mode, factor = _goal_mode(target, goal_dist, gobs, budget, tables, cfg, slack, yields)
+        if mode >= 0:
+            return target, nan, nan, mode, danger, ([], []), factor
     if not dlo:  # eq. (3): nothing in the way
         return target, nan, nan, 0, danger, ([], []), 1.0
     if committed == committed and (cfg.keep or spot and cfg.guard):
@@ -283,6 +265,46 @@ def _direction(  # noqa: PLR0913
         return phi, nan, nan, 3, danger, (vlo, vhi), 1.0
     k = max(range(len(vlo)), key=lambda i: (clear[i], -i))  # the paper: the largest clearance
     return aims[k], vlo[k], vhi[k], 3, danger, (vlo, vhi), 1.0
+
+
+def _all_danger(
+    clo: list[float],
+    chi: list[float],
+    gobs: np.ndarray,
+    budget: np.ndarray,
+    tables: np.ndarray,
+    n: int,
+    cfg: SteerConfig,
+) -> tuple[list[float], list[float]]:
+    """C's danger intervals merged with the guard's (its runs of unsafe front directions)."""
+    pairs = list(zip(clo, chi, strict=True))
+    if cfg.guard:
+        scores = guard_scores(
+            tables[0], cfg.step, n, cfg.samples, gobs, budget, cfg.r_r, cfg.compiled
+        )
+        glo, ghi = runs_below(scores, cfg.samples)
+        pairs += list(zip(glo, ghi, strict=True))
+    return merge_sorted(pairs)
+
+
+def _goal_mode(  # noqa: PLR0913
+    target: float,
+    goal_dist: float,
+    gobs: np.ndarray,
+    budget: np.ndarray,
+    tables: np.ndarray,
+    cfg: SteerConfig,
+    slack: float,
+    yields: Yields,
+) -> tuple[int, float]:
+    """(1, 1.0): steer at the goal; (5, factor): at the goal, slowed; (-1, 1.0): neither."""
+    if goal_is_clear(target, goal_dist, gobs, budget, tables, cfg, slack):
+        return 1, 1.0
+    if yields and _movers_block(target, goal_dist, gobs, budget, tables, cfg, slack):
+        for factor, slow in yields:  # does a slower speed let the movers pass?
+            if goal_is_clear(target, goal_dist, gobs, budget, slow, cfg, slack, factor):
+                return 5, factor
+    return -1, 1.0
 
 
 def best_all_round(  # noqa: PLR0913

@@ -61,6 +61,18 @@ def track_scan_kernel(  # noqa: PLR0913
         pts[1, j] = py[j]
     ct = math.cos(th)
     st = math.sin(th)
+    tracks, fitted, nt = _fit_clusters(
+        px, py, m, labels, pts, x, y, ct, st, prev, dt, tol, r_max, gate, smoothing, deadband
+    )
+    table = tracks[:nt].copy()
+    return pts, table, _circles_and_rest(pts, table, fitted, x, y, ct, st)
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _fit_clusters(
+    px, py, m, labels, pts, x, y, ct, st, prev, dt, tol, r_max, gate, smoothing, deadband
+):  # type: ignore[no-untyped-def]  # noqa: PLR0913
+    """The twin's loop over clusters: circle fits, tracks, the points' velocities (in ``pts``)."""
     tracks = np.empty((m, 5))
     fitted = np.zeros(m, np.bool_)
     n_clusters = 0
@@ -97,8 +109,7 @@ def track_scan_kernel(  # noqa: PLR0913
             pts[3, members[q]] = lvx
             pts[4, members[q]] = lvy
             fitted[members[q]] = True
-    table = tracks[:nt].copy()
-    return pts, table, _circles_and_rest(pts, table, fitted, x, y, ct, st)
+    return tracks, fitted, nt
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
