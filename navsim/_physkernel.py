@@ -335,27 +335,32 @@ DESCRIPTOR = (
 
 
 @numba.njit(cache=True, inline="always")
-def _f1(d, k):  # type: ignore[no-untyped-def]
+def f64_1d(d, k):  # type: ignore[no-untyped-def]
+    """The 1-D float64 array of descriptor ``d``'s triple ``k`` (address, rows, columns)."""
     return numba.carray(_f64_ptr(d[3 * k]), (d[3 * k + 1],))
 
 
 @numba.njit(cache=True, inline="always")
-def _f2(d, k):  # type: ignore[no-untyped-def]
+def f64_2d(d, k):  # type: ignore[no-untyped-def]
+    """The 2-D float64 array of descriptor ``d``'s triple ``k``."""
     return numba.carray(_f64_ptr(d[3 * k]), (d[3 * k + 1], d[3 * k + 2]))
 
 
 @numba.njit(cache=True, inline="always")
-def _i1(d, k):  # type: ignore[no-untyped-def]
+def i64_1d(d, k):  # type: ignore[no-untyped-def]
+    """The 1-D int64 array of descriptor ``d``'s triple ``k``."""
     return numba.carray(_i64_ptr(d[3 * k]), (d[3 * k + 1],))
 
 
 @numba.njit(cache=True, inline="always")
-def _i2(d, k):  # type: ignore[no-untyped-def]
+def i64_2d(d, k):  # type: ignore[no-untyped-def]
+    """The 2-D int64 array of descriptor ``d``'s triple ``k``."""
     return numba.carray(_i64_ptr(d[3 * k]), (d[3 * k + 1], d[3 * k + 2]))
 
 
 @numba.njit(cache=True, inline="always")
-def _n1(d, k):  # type: ignore[no-untyped-def]
+def i32_1d(d, k):  # type: ignore[no-untyped-def]
+    """The 1-D int32 array of descriptor ``d``'s triple ``k``."""
     return numba.carray(_i32_ptr(d[3 * k]), (d[3 * k + 1],))
 
 
@@ -369,11 +374,11 @@ def period(
     instead of 24, as numba checks every argument's type at every call. Returns the scan's
     shortest reading (NaN without a scan).
     """
-    args = (_i1(d, 0), _f1(d, 1), _n1(d, 2), _i2(d, 3), _f2(d, 4), _f2(d, 5), _f2(d, 6),
-            _i1(d, 7), _n1(d, 8), _i1(d, 9), _i1(d, 10), _f2(d, 11))  # fmt: skip
+    args = (i64_1d(d, 0), f64_1d(d, 1), i32_1d(d, 2), i64_2d(d, 3), f64_2d(d, 4), f64_2d(d, 5), f64_2d(d, 6),
+            i64_1d(d, 7), i32_1d(d, 8), i64_1d(d, 9), i64_1d(d, 10), f64_2d(d, 11))  # fmt: skip
     ctx, scratch, num, movers, params, paths, next_pos, ints, int_num, acols, arbiters, sums = args
-    columns, bodies, out = _i1(d, 12), _i1(d, 13), _f2(d, 14)
-    circle_index, circle_rows, circles = _i1(d, 15), _i1(d, 16), _f2(d, 17)
+    columns, bodies, out = i64_1d(d, 12), i64_1d(d, 13), f64_2d(d, 14)
+    circle_index, circle_rows, circles = i64_1d(d, 15), i64_1d(d, 16), f64_2d(d, 17)
     if not scan:
         advance_and_read(n, steps, h, v, w, ctx, scratch, num, movers, params, paths, next_pos,
                          ints, int_num, acols, arbiters, sums, columns, bodies, out,
@@ -381,5 +386,5 @@ def period(
         return math.nan
     return advance_read_scan(n, steps, h, v, w, ctx, scratch, num, movers, params, paths,
                              next_pos, ints, int_num, acols, arbiters, sums, columns, bodies,
-                             out, circle_index, circle_rows, circles, _f1(d, 18), _f1(d, 19),
-                             _f2(d, 20), _f1(d, 21), _i1(d, 22), _i1(d, 23), ranges)  # fmt: skip
+                             out, circle_index, circle_rows, circles, f64_1d(d, 18), f64_1d(d, 19),
+                             f64_2d(d, 20), f64_1d(d, 21), i64_1d(d, 22), i64_1d(d, 23), ranges)  # fmt: skip

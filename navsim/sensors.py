@@ -203,6 +203,7 @@ class RangeSensor:
         self.spec = spec
         self.rng = rng
         self.angles = spec.angles()
+        self._fields = (spec.max_range, spec.min_range, spec.offset)  # the scans' constants
         self.angles.flags.writeable = False
         full = abs(spec.fov - 2 * math.pi) < 1e-9
         step = (
@@ -251,12 +252,12 @@ class RangeSensor:
 
     def reading(self, ranges: np.ndarray, shortest: float) -> RangeScan:
         """The scan of ``ranges`` [m] (made read-only), whose shortest reading is ``shortest``."""
-        s = self.spec
         self.last_min = shortest
         ranges.setflags(write=False)
+        max_range, min_range, origin = self._fields
         return frozen_instance(RangeScan, {  # RangeScan(...), built in one step
-            "angles": self.angles, "ranges": ranges, "max_range": s.max_range,
-            "min_range": s.min_range, "origin": s.offset,
+            "angles": self.angles, "ranges": ranges, "max_range": max_range,
+            "min_range": min_range, "origin": origin,
         })  # fmt: skip
 
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import sys
+from typing import Any
 
 import numpy as np
 import pymunk
@@ -31,33 +32,16 @@ from navsim import _pymunk as pm
 from navsim.contacts import ContactLog, OpenContact
 from navsim.control import Observation, frozen_instance
 from navsim.geometry import TWO_PI, Pose, wrap_angle
-from navsim.motion import ExternalDriver, make_law
-from navsim.movers import (
-    ExternalMovers,
-    Mover,
-    floor_friction,
-    local_vertices,
-    mover_body,
-    pushable_dynamics,
-)
+from navsim.motion import ExternalDriver
+from navsim.movers import ExternalMovers, Mover
+from navsim.obstacles import CT_OBSTACLE, Scene
 from navsim.robot import CT_ROBOT, DiffDriveRobot
 from navsim.sensors import DiscDetector, RangeSensor, SceneGeometry
-from navsim.specs import (
-    BoxObstacle,
-    DiscObstacle,
-    Obstacle,
-    PolygonObstacle,
-    ScenarioSpec,
-    WallObstacle,
-    arena_walls,
-    is_moving,
-)
-from navsim.specs.obstacles import ExternalMotion
+from navsim.specs import ScenarioSpec, arena_walls
 from navsim.stepping import NO_FLOATS, CompiledWorld, kernel
 from navsim.trajectory import ContactEvent
 
-CT_OBSTACLE = 2
-CAT_OBSTACLE = 0b10
+_STALE: tuple[int, np.ndarray, float] = (-1, NO_FLOATS, math.nan)  # no compiled scan to read
 
 
 class World:
@@ -90,11 +74,12 @@ class World:
         self.geometry = SceneGeometry()
         self.shape_ids: dict[pymunk.Shape, str] = {}
         self.movers: list[Mover] = []
+        scene = Scene(space, self.geometry, self.shape_ids, self.movers)
         for ob in spec.obstacles:
-            self._add_obstacle(ob)
+            scene.add(ob)
         if spec.arena is not None and spec.arena.walls:
             for wall in arena_walls(spec.arena):
-                self._add_obstacle(wall)
+                scene.add(wall)
         self.geometry.freeze()
         self.sensor = RangeSensor(spec.sensor, sensor_rng) if spec.sensor is not None else None
         self.detector = None
@@ -112,7 +97,7 @@ class World:
         self._state_steps = -1  # the step count when _state was read
         self._robot_state, self.mover_state = self._state[0], self._state[1:]  # views
         self._compiled_world: CompiledWorld | None = None
-        self._scanned: tuple[int, np.ndarray, float] = (-1, np.zeros(0), math.nan)
+        self._scanned: tuple[int, np.ndarray, float] = _STALE  # the last compiled scan
         self._moving_polygons = self.geometry.has_moving_polygons
         if self.movers:
             self.read_state()  # puts the moving shapes of the geometry at their start
@@ -146,80 +131,6 @@ class World:
         return cls(spec, rng, driver, scenario_rng)
 
     # ------------------------------------------------------------------ construction
-    def _add_static(self, shape: pymunk.Shape, oid: str) -> None:
-        shape.collision_type = CT_OBSTACLE
-        shape.filter = pymunk.ShapeFilter(categories=CAT_OBSTACLE)
-        shape.friction = 0.5
-        self.space.add(shape)
-        self.shape_ids[shape] = oid
-
-    def _add_obstacle(self, ob: Obstacle) -> None:
-        if isinstance(ob, WallObstacle):
-            self._add_wall(ob)
-        elif not is_moving(ob):
-            self._add_fixed(ob)
-        else:
-            self._add_mover(ob)
-
-    def _add_wall(self, ob: WallObstacle) -> None:
-        """A segment (thickness 0) or a thick wall as a rectangle, on the static body."""
-        space, geom = self.space, self.geometry
-        if ob.thickness == 0.0:
-            self._add_static(pymunk.Segment(space.static_body, ob.start, ob.end, 0.0), ob.id)
-            geom.add_wall(ob.id, *ob.start, *ob.end)
-            return
-        (ax, ay), (bx, by) = ob.start, ob.end
-        L = math.hypot(bx - ax, by - ay)
-        nx, ny = -(by - ay) / L * 0.5 * ob.thickness, (bx - ax) / L * 0.5 * ob.thickness
-        verts = np.array(
-            [(ax - nx, ay - ny), (bx - nx, by - ny), (bx + nx, by + ny), (ax + nx, ay + ny)]
-        )
-        self._add_static(
-            pymunk.Poly(space.static_body, [tuple(v) for v in verts], radius=0.0), ob.id
-        )
-        geom.add_polygon(ob.id, verts, None)
-
-    def _add_fixed(self, ob: DiscObstacle | BoxObstacle | PolygonObstacle) -> None:
-        """An obstacle that never moves: a shape on the static body."""
-        space, geom = self.space, self.geometry
-        if isinstance(ob, DiscObstacle):
-            self._add_static(pymunk.Circle(space.static_body, ob.radius, (ob.x, ob.y)), ob.id)
-            geom.add_circle(ob.id, ob.x, ob.y, ob.radius, None)
-            return
-        verts = ob.vertices()
-        self._add_static(
-            pymunk.Poly(space.static_body, [tuple(v) for v in verts], radius=0.0), ob.id
-        )
-        geom.add_polygon(ob.id, verts, None)
-
-    def _add_mover(self, ob: DiscObstacle | BoxObstacle | PolygonObstacle) -> None:
-        """A moving obstacle: a kinematic body following its law, or a pushable dynamic body."""
-        space = self.space
-        body = mover_body(ob)
-        body.position = (ob.x, ob.y)
-        body.angle = 0.0 if isinstance(ob, DiscObstacle) else ob.angle
-        if isinstance(ob, DiscObstacle):
-            shape: pymunk.Shape = pymunk.Circle(body, ob.radius)
-        else:
-            shape = pymunk.Poly(body, [tuple(v) for v in local_vertices(ob)], radius=0.0)
-        shape.collision_type = CT_OBSTACLE
-        shape.filter = pymunk.ShapeFilter(categories=CAT_OBSTACLE)
-        shape.friction = 0.5
-        space.add(body, shape)
-        self.shape_ids[shape] = ob.id
-        dyn = pushable_dynamics(ob)
-        driven = body if dyn is None else floor_friction(space, ob, dyn, body)
-        law = None
-        if ob.motion is not None:
-            law = make_law(ob.motion, ob.x, ob.y, ob.bounding_radius, f"obstacle {ob.id!r}")
-        external = isinstance(ob.motion, ExternalMotion)
-        self.movers.append(Mover(ob.id, body, driven, law, dyn is None, external))
-        row = len(self.movers)  # its row in read_state()
-        if isinstance(ob, DiscObstacle):
-            self.geometry.add_circle(ob.id, ob.x, ob.y, ob.radius, row)
-        else:
-            self.geometry.add_polygon(ob.id, local_vertices(ob), row)
-
     def _prime_movers(self) -> None:
         """Start every law at t = 0 with the velocity of its first step (for observers)."""
         self._driven = [m for m in self.movers if m.law is not None]
@@ -307,7 +218,7 @@ class World:
         """
         compiled = self.fast_step and pm.FAST
         if compiled and self.steps and 0 < n <= self._update_step - self.steps:
-            self._run_compiled(float(v), float(w), n, scan=True)  # the common case
+            self._run_compiled(float(v), float(w), n, True)  # the common case
             return
         while n > 0 and (self.steps == 0 or not compiled):
             self.step_physics(v, w)
@@ -316,26 +227,73 @@ class World:
             if self.steps == self._update_step:
                 self._update_external()
             k = min(n, self._update_step - self.steps)
-            self._run_compiled(float(v), float(w), k, scan=k == n)
+            self._run_compiled(float(v), float(w), k, k == n)
             n -= k
 
-    def _run_compiled(self, v: float, w: float, n: int, *, scan: bool) -> None:
+    def periods_compilable(self) -> bool:
+        """True when every coming period can be one compiled call with no Python in between.
+
+        That is: the private binding and ``fast_step``, the very first step done, no external
+        movers' driver to ask and no moving polygons to refresh between calls (the loop of
+        :func:`navsim.episode.run.run_episode` then calls the kernel itself, see there).
+        """
+        return bool(
+            self.fast_step
+            and pm.FAST
+            and self.steps
+            and self._external is None
+            and not self._moving_polygons
+        )
+
+    def advance_compiled(self, period: Any, v: float, w: float, n: int, extra: tuple) -> Any:
+        """:meth:`advance` through ``period``, if one compiled call can run the ``n`` steps now.
+
+        ``period`` is a numba function that takes :func:`navsim._physkernel.period`'s
+        arguments, then ``extra``, calls ``period`` with them (the robot driven at what it
+        makes of (v, w)) and returns (its shortest reading, a result): the episode's compiled
+        control period (:mod:`navsim.episode._kernel`); ``v`` and ``w`` are floats. Returns
+        that result, or None, having done nothing, when the steps cannot run in one compiled
+        call (no private binding or ``fast_step``, the very first step, an update of the
+        external movers' driver on the way).
+        """
+        steps = self.steps
+        if not (self.fast_step and pm.FAST and steps and 0 < n <= self._update_step - steps):
+            return None
+        descriptor, beams = self._prepare_compiled(True)
+        ranges = np.empty(beams) if beams else NO_FLOATS
+        shortest, result = period(n, steps, self.h, v, w, descriptor, beams > 0, ranges, *extra)
+        self._compiled_done(steps + n, beams, ranges, shortest)
+        return result
+
+    def _run_compiled(self, v: float, w: float, n: int, scan: bool) -> None:
         """``n`` compiled steps, then the state at their end (and its scan if ``scan``)."""
-        log, c = self.log, self._compiled_world or self._compiled()
-        descriptor = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
-        beams = c.beams if scan else 0
-        if log.python_post_solve_on and c.stepper.compiled_contacts:
-            log.python_post_solve(False)  # the kernel adds the contact sums
+        descriptor, beams = self._prepare_compiled(scan)
         steps = self.steps
         ranges = np.empty(beams) if beams else NO_FLOATS
         shortest = self._period(n, steps, self.h, v, w, descriptor, beams > 0, ranges)
+        self._compiled_done(steps + n, beams, ranges, shortest)
+
+    def _prepare_compiled(self, scan: bool) -> tuple[np.ndarray, int]:
+        """The compiled call's descriptor and beam count (0: no scan); Python's sums off."""
+        log, c = self.log, self._compiled_world or self._compiled()
+        descriptor = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
+        if log.python_post_solve_on and c.stepper.compiled_contacts:
+            log.python_post_solve(False)  # the kernel adds the contact sums
+        return descriptor, c.beams if scan else 0
+
+    def _compiled_done(self, steps: int, beams: int, ranges: np.ndarray, shortest: float) -> None:
+        """After a compiled call that ended at ``steps``: its scan kept, the counters moved."""
         if beams:
-            self._scanned = (steps + n, ranges, shortest)
-        self.steps = steps = steps + n
+            self._scanned = (steps, ranges, shortest)
+        self.steps = steps
         self._t_next = steps * self.h
         self._state_steps = steps
         if self._moving_polygons:
             self.geometry.refresh_polygons(self._state)
+
+    def compiled(self) -> CompiledWorld:
+        """The compiled path's arrays (built on first use; pymunk 7's private binding only)."""
+        return self._compiled_world or self._compiled()
 
     def _compiled(self) -> CompiledWorld:
         """The compiled path's arrays (built on first use; pymunk 7's private binding only)."""
@@ -369,25 +327,27 @@ class World:
 
     def observe(self) -> Observation:
         """The observation at the current state (scan measured now)."""
-        if self._state_steps != self.steps:
+        steps = self.steps
+        if self._state_steps != steps:
             self.read_state()
         x, y, a, vx, vy, w = self._robot_state.tolist()
         # Pose(x, y, wrap_angle(a)) and Observation(...) below, built in one step each
         pose = frozen_instance(Pose, {"x": x, "y": y, "theta": (a + math.pi) % TWO_PI - math.pi})
-        v = vx * math.cos(a) + vy * math.sin(a)
         scan = discs = None
-        if self.sensor is not None:
-            steps, ranges, shortest = self._scanned
-            if steps == self.steps:  # measured at the end of advance()
-                scan = self.sensor.reading(ranges, shortest)
-                self._scanned = (-1, ranges, shortest)
+        sensor = self.sensor
+        if sensor is not None:
+            scanned = self._scanned
+            if scanned[0] == steps:  # measured at the end of advance()
+                scan = sensor.reading(scanned[1], scanned[2])
+                self._scanned = _STALE
             else:
-                scan = self.sensor.scan(self.geometry, pose)
+                scan = sensor.scan(self.geometry, pose)
         if self.detector is not None:
             discs = self.detector.detect(self.geometry, pose, self.mover_velocities())
         return frozen_instance(Observation, {
-            "time": self.steps * self.h, "pose": pose, "v": v, "w": w, "goal": self._goal,
-            "goal_tolerance": self._tolerance, "scan": scan, "discs": discs,
+            "time": steps * self.h, "pose": pose, "v": vx * math.cos(a) + vy * math.sin(a),
+            "w": w, "goal": self._goal, "goal_tolerance": self._tolerance, "scan": scan,
+            "discs": discs,
         })  # fmt: skip
 
     def mover_velocities(self) -> dict[str, tuple[float, float]]:

@@ -5,6 +5,12 @@ One control step at time t: observe (scan and discs measured now), check termina
 10-11), record the row (:mod:`navsim.episode.recorder`), then run ``physics_substeps`` pymunk
 steps. A controller that raises, or returns a non-finite or malformed command, ends the episode
 as :attr:`Outcome.ERROR` with its message kept; everything recorded until then is kept too.
+
+Where nothing must look inside a period (no observer, no physics record, no stop on contact,
+the time limit's clock running), everything after the controller's answer is one compiled
+call, :func:`navsim.episode._kernel.control_period`, whose readable twin is the Python period
+here (:attr:`Episode.compiled_period` switches it off); both share the episode's state array
+(:mod:`navsim.episode.state`).
 """
 
 from __future__ import annotations
@@ -13,15 +19,19 @@ import math
 import time as _time
 from collections import OrderedDict
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, ClassVar
+
+import numpy as np
 
 from navsim.control import NO_DIAGNOSTICS, Command, Observation, OverlayHook
+from navsim.episode import state as S
 from navsim.episode.observe import Snapshot
 from navsim.episode.recorder import Recorder
 from navsim.episode.termination import (
     Progress,
     check_termination,
     start_progress,
+    termination_reason,
     timer_started,
 )
 from navsim.errors import SpecError
@@ -33,7 +43,6 @@ from navsim.specs import ScenarioSpec
 from navsim.trajectory import ContactEvent, EpisodeResult, Outcome
 from navsim.world import World
 
-_ZERO = Applied(0.0, 0.0, 0.0, 0.0)
 _NAN = math.nan
 # The last specs that passed the check, by value: a check costs about 1 ms for 20 obstacles
 # and 20 ms for a BARN world, a lookup 0.2-0.5 ms (the harness's workers get a fresh but
@@ -81,6 +90,9 @@ class Episode:
         controller: the controller object, if any (used only for overlays).
     """
 
+    #: False runs every period in Python (the compiled period's readable twin; tests).
+    compiled_period: ClassVar[bool] = True
+
     def __init__(
         self,
         scenario: ScenarioSpec | str,
@@ -113,16 +125,28 @@ class Episode:
         lim = self.scenario.limits
         self._limits = lim
         self._goal = self.scenario.goal
-        self.progress: Progress = start_progress(self.scenario.start, self._goal, lim)
         self._robot = self.scenario.robot
+        self._state = S.episode_state(self._robot, self._goal, lim)  # shared with the kernel
+        # the compiled period may run (when the time limit's clock runs; see step_vw)
+        self._compilable = self.compiled_period and not (
+            record_physics or observer is not None or lim.stop_on_contact
+        )
+        self._kernel: Any = None
+        self.progress = start_progress(self.scenario.start, self._goal, lim)  # sets _compiled
         self._accel_limited = (
             self._robot.max_accel is not None or self._robot.max_yaw_accel is not None
         )
         self._half_wheel_base = 0.5 * self._robot.wheel_base  # [m]
-        self.recorder = Recorder([m.id for m in self.world.movers], self.world.mover_state.shape[1])
+        periods = lim.max_time / lim.control_dt + 2 if lim.max_time < 1e5 else 64
+        self.recorder = Recorder(
+            [m.id for m in self.world.movers],
+            self.world.mover_state.shape[1],
+            capacity=min(int(periods), 4096),
+        )
         self._last_obs: Observation | None = None
-        self._last_min = _NAN  # the last observation's shortest reading [m]
-        self._applied = _ZERO
+        self._observed = -1  # the step count of the last observation
+        self._last_min = _NAN  # its shortest reading [m]
+        self._checked = -1  # the step count the compiled period found running
         self._pending: tuple[Outcome, str] | None = None
         self.outcome: Outcome | None = None
         self._reason = ""
@@ -135,6 +159,35 @@ class Episode:
         self._offer_snapshot()
 
     # ------------------------------------------------------------------ properties
+    @property
+    def progress(self) -> Progress:
+        """What the termination rule remembers (kept in the state array)."""
+        e = self._state
+        start = float(e[S.TIMER_START])
+        return Progress(
+            float(e[S.BEST_DISTANCE]),
+            float(e[S.BEST_TIME]),
+            None if math.isnan(start) else start,
+        )
+
+    @progress.setter
+    def progress(self, p: Progress) -> None:
+        e = self._state
+        e[S.BEST_DISTANCE], e[S.BEST_TIME] = p.best_distance, p.best_time
+        e[S.TIMER_START] = _NAN if p.timer_start is None else p.timer_start
+        self._compiled = self._compilable and p.timer_start is not None
+
+    @property
+    def state_array(self) -> np.ndarray:
+        """The state array the Python and the compiled periods share (:mod:`navsim.episode.state`)."""
+        return self._state
+
+    @property
+    def applied(self) -> Applied:
+        """The command applied in the last period (zero before the first)."""
+        v, w, vr, vl = self._state[S.APPLIED_V : S.APPLIED_VL + 1].tolist()
+        return Applied(v, w, vr, vl)
+
     @property
     def time(self) -> float:
         """Simulated time [s]."""
@@ -161,6 +214,7 @@ class Episode:
         world = self.world
         obs = world.observe()
         self._last_obs = obs
+        self._observed = world.steps
         self._last_min = _NAN if obs.scan is None else world.sensor.last_min  # type: ignore[union-attr]
         return obs
 
@@ -171,6 +225,8 @@ class Episode:
         if self._pending is not None:
             return self._end(*self._pending)
         world = self.world
+        if self._checked == world.steps:  # the compiled period found the state running
+            return None
         t = world.steps * world.h  # self.time
         last = self._last_obs
         pose = last.pose if last is not None and last.time == t else world.robot_pose()
@@ -194,14 +250,27 @@ class Episode:
         """:meth:`step` for the command (``v`` [m/s], ``w`` [rad/s]), without a Command object."""
         if self.outcome is not None:
             raise RuntimeError("the episode is over")
+        world = self.world
+        lim = self._limits
+        if self._compiled and self._observed == world.steps:
+            rec = self.recorder
+            if rec.rows == rec.capacity:
+                rec.grow()
+            kernel = self._kernel or self.kernel()
+            extra = (act_time, self._last_min, self._state, rec.descriptor, rec.rows)
+            code = world.advance_compiled(kernel, v, w, lim.physics_substeps, extra)
+            if code is not None:
+                rec.written(diagnostics)  # the row the kernel wrote
+                if code:  # the rule, at the new state
+                    return self._end(*termination_reason(code, lim, self._goal))
+                self._checked = world.steps
+                return None
         robot = self._robot
         applied = saturate(robot, v, w)  # eqs. 10-11, then the rate limits
-        lim = self._limits
         if self._accel_limited:
-            applied = limit_acceleration(robot, self._applied, applied, lim.control_dt)
-        self._applied = applied
+            applied = limit_acceleration(robot, self.applied, applied, lim.control_dt)
+        self._state[S.APPLIED_V : S.APPLIED_VL + 1] = applied.v, applied.w, applied.vr, applied.vl
         self._record_control(v, w, diagnostics, applied, act_time)
-        world = self.world
         if not (  # nothing must look at every physics step: the compiled loop runs
             self.progress.timer_start is None
             or self.record_physics
@@ -215,6 +284,37 @@ class Episode:
             if self._after_physics_step():
                 return self.check()
         return None
+
+    def kernel(self) -> Any:
+        """:func:`navsim.episode._kernel.control_period` (imported, so compiled, on first use)."""
+        if self._kernel is None:
+            from navsim.episode._kernel import control_period  # lazy: numba only when needed
+
+            self._kernel = control_period
+        return self._kernel
+
+    def compiled_loop_ready(self) -> bool:
+        """True when the rest of the episode can run as compiled periods with no Python between.
+
+        The compiled period may run (see :meth:`step_vw`) and the world can run every period
+        as one call (:meth:`navsim.world.World.periods_compilable`); once true, true to the end.
+        """
+        return (
+            self._compiled
+            and self.outcome is None
+            and self._pending is None
+            and self.world.periods_compilable()
+        )
+
+    def observed(self, obs: Observation, last_min: float) -> None:
+        """Take ``obs`` (shortest reading ``last_min`` [m], NaN: none) as observed now."""
+        self._last_obs = obs
+        self._observed = self.world.steps
+        self._last_min = last_min
+
+    def end(self, outcome: Outcome, reason: str) -> Outcome:
+        """End the episode with ``outcome`` for ``reason`` (what :meth:`check` would do)."""
+        return self._end(outcome, reason)
 
     def _after_physics_step(self) -> bool:
         """Timer start, physics record, snapshot, contact stop; True when a contact ends it."""
@@ -247,12 +347,11 @@ class Episode:
         applied: Applied,
         act_time: float,
     ) -> None:
-        obs = self._last_obs
         world = self.world
-        if obs is None:
+        if self._observed == world.steps:
+            pose, shortest = self._last_obs.pose, self._last_min  # type: ignore[union-attr]
+        else:  # stepped without observing: the pose now, no reading
             pose, shortest = world.robot_pose(), _NAN
-        else:
-            pose, shortest = obs.pose, self._last_min
         t = world.steps * world.h  # self.time
         half_l = self._half_wheel_base
         self.recorder.control_row(
@@ -286,7 +385,7 @@ class Episode:
                 w.robot_pose(),
                 states,
                 self._last_obs,
-                self._applied,
+                self.applied,
                 w.all_contacts(),
                 tuple(w.open_contacts),
                 tuple(overlay),
@@ -344,9 +443,8 @@ class Episode:
         """The last row: the end state with NaN commands (and the moving obstacles then)."""
         t = self.time
         pose = self.world.robot_pose()
-        a = self._applied
-        last = self._last_obs
-        seen = last is not None and last.time == t and last.scan is not None
+        a = self.applied
+        seen = self._observed == self.world.steps
         self.recorder.control_row(
             (t, pose.x, pose.y, pose.theta, _NAN, _NAN, a.v, a.w, _NAN, _NAN, a.vr, a.vl, _NAN,
              self._last_min if seen else _NAN),

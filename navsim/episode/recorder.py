@@ -6,12 +6,13 @@
 diagnostic), the moving obstacles' long-format track at control rate, and with
 ``record_physics`` the robot's and moving obstacles' poses at every physics step.
 
-The numbers go into typed float buffers (``array('d')``: C doubles, no Python object per
-value or per row) and the moving obstacles' states into a preallocated array (one slot per
-record, copied from the world's state array, doubled when full); the tables are built from
-them in one pass at the end. A row holds
-only floats and nothing that the garbage collector tracks survives a step (diagnostics
-only when a controller gives some), so long episodes do not slow the collector down.
+The numbers go into preallocated float arrays (one row per control step, the moving
+obstacles' states one slot per record, copied from the world's state array; all doubled when
+full), which the compiled control period (:mod:`navsim.episode._kernel`) writes as well,
+through :attr:`Recorder.descriptor`; the tables are built from them in one pass at the end.
+A row holds only floats and nothing that the garbage collector tracks survives a step
+(diagnostics only when a controller gives some), so long episodes do not slow the collector
+down.
 """
 
 from __future__ import annotations
@@ -42,44 +43,79 @@ class Recorder:
         state_width: the columns of the states given to :meth:`obstacles` (x, y, theta, vx,
             vy, then any others: the world's state rows), at least 5; kept whole, as a copy
             of a whole row is cheaper than of a slice, and cut to 5 in the tables.
+        capacity: control rows to allocate at first (doubled whenever full).
     """
 
-    def __init__(self, obstacle_ids: Sequence[str] = (), state_width: int = _STATE) -> None:
+    def __init__(
+        self, obstacle_ids: Sequence[str] = (), state_width: int = _STATE, capacity: int = 64
+    ) -> None:
         if state_width < _STATE:
             raise ValueError(f"state_width must be at least {_STATE}, got {state_width}")
         self.ids = list(obstacle_ids)
-        self._rows = array("d")  # ROW_COLUMNS + min_range per control step
+        self.rows = 0  # control rows recorded so far
+        self.capacity = max(int(capacity), 1)
+        self._width = state_width
+        self._rows = np.empty((self.capacity, _WIDTH))  # ROW_COLUMNS + min_range per row
         self._diags: list[tuple[int, Mapping[str, float]]] = []  # (row, non-empty mapping)
-        self._obstacle_t = array("d")
-        self._obstacles = np.empty((64, len(self.ids), state_width))  # grown by doubling
+        self._records = 0  # moving-obstacle records so far (<= rows + 1)
+        self._obstacle_t = np.empty(self.capacity)
+        self._obstacles = np.empty((self.capacity, len(self.ids), state_width))
         self._physics = array("d")  # t, x, y, theta per physics step
         self._physics_t = array("d")
         self._physics_obstacles = array("d")
+        self.descriptor = self._describe()
 
-    @property
-    def rows(self) -> int:
-        """Control rows recorded so far."""
-        return len(self._rows) // _WIDTH
+    def _describe(self) -> np.ndarray:
+        """(address, rows, columns) of the rows, the record times and the records (flat rows)."""
+        cap = self.capacity
+        return np.array(
+            [self._rows.ctypes.data, cap, _WIDTH, self._obstacle_t.ctypes.data, cap, 0,
+             self._obstacles.ctypes.data, cap, len(self.ids) * self._width],
+            dtype=np.int64,
+        )  # fmt: skip
+
+    def grow(self) -> None:
+        """Double the capacity (the descriptor follows)."""
+        cap = self.capacity
+        self._rows = np.concatenate((self._rows, np.empty_like(self._rows)))
+        self._obstacle_t = np.concatenate((self._obstacle_t, np.empty(cap)))
+        self._obstacles = np.concatenate((self._obstacles, np.empty_like(self._obstacles)))
+        self.capacity = 2 * cap
+        self.descriptor = self._describe()
 
     def control_row(self, row: Sequence[float], diagnostics: Mapping[str, float]) -> None:
         """One control step: the ROW_COLUMNS values then the scan's shortest reading, diagnostics.
 
         The shortest reading [m] is NaN without a scan.
         """
+        k = self.rows
+        if k == self.capacity:
+            self.grow()
         if diagnostics:
-            self._diags.append((self.rows, diagnostics))
-        self._rows.extend(row)
+            self._diags.append((k, diagnostics))
+        self._rows[k] = row
+        self.rows = k + 1
+
+    def written(self, diagnostics: Mapping[str, float]) -> None:
+        """Count the row (and the movers' record) the compiled period wrote at :attr:`rows`."""
+        k = self.rows
+        if diagnostics:
+            self._diags.append((k, diagnostics))
+        self.rows = k + 1
+        if self.ids:
+            self._records = k + 1
 
     def obstacles(self, t: float, states: np.ndarray) -> None:
         """Moving obstacles' (x, y, theta, vx, vy, ...) rows, one per obstacle, at time ``t`` [s].
 
         ``states`` has ``state_width`` columns.
         """
-        k = len(self._obstacle_t)
-        if k == len(self._obstacles):
-            self._obstacles = np.concatenate((self._obstacles, np.empty_like(self._obstacles)))
+        k = self._records
+        if k == self.capacity:
+            self.grow()
         self._obstacles[k] = states
-        self._obstacle_t.append(t)
+        self._obstacle_t[k] = t
+        self._records = k + 1
 
     def physics(self, t: float, robot: Sequence[float], states: np.ndarray) -> None:
         """The robot's (x, y, theta) and the moving obstacles' states after a physics step."""
@@ -90,7 +126,7 @@ class Recorder:
 
     def trajectory(self) -> pd.DataFrame:
         """The control-rate table, with ``min_range`` and one column per diagnostic key."""
-        values = np.frombuffer(self._rows, dtype=float).reshape(-1, _WIDTH)
+        values = self._rows[: self.rows]
         keys: list[str] = []
         for _, d in self._diags:
             for k in d:
@@ -111,8 +147,8 @@ class Recorder:
 
     def obstacle_table(self) -> pd.DataFrame:
         """Moving obstacles at control rate, long format (OBSTACLE_COLUMNS)."""
-        states = self._obstacles[: len(self._obstacle_t), :, :_STATE].reshape(-1)
-        return self._long(self._obstacle_t, states)
+        k = self._records
+        return self._long(self._obstacle_t[:k], self._obstacles[:k, :, :_STATE].reshape(-1))
 
     def physics_tables(self) -> tuple[pd.DataFrame, pd.DataFrame]:
         """(robot at every physics step, moving obstacles at every physics step)."""
@@ -123,19 +159,17 @@ class Recorder:
             table = pd.DataFrame(robot.copy(), columns=PHYSICS_COLUMNS)
         return table, self._long(self._physics_t, self._physics_obstacles)
 
-    def _long(self, times: array, states: array | np.ndarray) -> pd.DataFrame:
+    def _long(self, times: array | np.ndarray, states: array | np.ndarray) -> pd.DataFrame:
         """The long format: one row per (time, obstacle), times in order, obstacles in order."""
         n = len(self.ids)
         if not n or not len(times):
             return pd.DataFrame([], columns=OBSTACLE_COLUMNS)
         values = np.asarray(states if isinstance(states, np.ndarray) else np.frombuffer(states))
         values = values.reshape(-1, _STATE)
-        ids = np.empty(n, dtype=object)
-        ids[:] = self.ids
-        columns = {
-            "t": np.repeat(np.frombuffer(times, dtype=float), n),
-            "id": np.tile(ids, len(times)),
-        }
+        # the ids' column in the dtype pandas infers for strings, repeated by position: one
+        # conversion of n strings, not of every row's (half of the table's cost at 4 movers)
+        ids = pd.Series(self.ids).array.take(np.tile(np.arange(n), len(times)))
+        columns = {"t": np.repeat(np.asarray(times, dtype=float), n), "id": ids}
         for c, name in enumerate(OBSTACLE_COLUMNS[2:]):
             columns[name] = values[:, c].copy()
         return pd.DataFrame(columns)

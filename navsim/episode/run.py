@@ -13,11 +13,17 @@ from collections.abc import Mapping
 from types import MappingProxyType
 from typing import Any
 
-from navsim.control import Command
+import numpy as np
+
+from navsim.control import Command, Observation
 from navsim.episode.loop import Episode
+from navsim.episode.termination import termination_reason
 from navsim.registry import controller_params, make_controller
 from navsim.specs import ScenarioSpec
 from navsim.trajectory import EpisodeResult, Outcome
+
+_NAN = math.nan
+_NO_FLOATS = np.zeros(0)
 
 
 def _bad_command(cmd: Any) -> str | None:
@@ -113,28 +119,124 @@ def run_episode(
 
 
 def _loop(ep: Episode, controller: Any, max_wall_time: float | None) -> EpisodeResult:
-    """Observe, check, act and step until the episode ends; its result."""
+    """Observe, check, act and step until the episode ends; its result.
+
+    Hands the episode to :func:`_compiled_loop` as soon as every period can be one compiled
+    call (at once, or once the time limit's clock starts), with the state observed and
+    checked.
+    """
     clock = _time.perf_counter
     observe, check, step_vw = ep.observe, ep.check, ep.step_vw  # looked up once: hot loop
+    act = controller.act
     t_start = clock()
     while True:
         obs = observe()
         if check() is not None:
             return ep.finish()
+        if ep.compiled_loop_ready():
+            return _compiled_loop(ep, act, obs, max_wall_time, t_start)
         t0 = clock()
         try:
-            cmd = controller.act(obs)
+            cmd = act(obs)
         except Exception as exc:
-            msg = f"act() raised {type(exc).__name__}: {exc}"
-            return ep.finish(Outcome.ERROR, f"{msg} at t={ep.time:.3f} s", msg)
+            return _act_failed(ep, exc)
+        ended = _apply(ep, cmd, clock() - t0, step_vw)
+        if isinstance(ended, EpisodeResult):
+            return ended
+        if ended is None and max_wall_time is not None and clock() - t_start > max_wall_time:
+            return _too_long(ep, max_wall_time)
+
+
+def _compiled_loop(
+    ep: Episode, act: Any, obs: Observation, max_wall_time: float | None, t_start: float
+) -> EpisodeResult:
+    """:func:`_loop` with each period's Python flattened: act, one compiled call, observe.
+
+    The same periods as the step-wise loop, whose layers (the episode's observe, check and
+    step, the world's compiled-call wrapper) cost as much as a simple controller: here the
+    controller, :func:`navsim.episode._kernel.control_period` (which also checks the rule at
+    the new state) and the world's observation follow one another, the kernel called as
+    :meth:`navsim.world.World.advance_compiled` calls it and the world's counters moved as it
+    moves them (its private fields, on purpose). Starts from ``obs``, observed and checked,
+    once :meth:`Episode.compiled_loop_ready` holds (it then holds to the end);
+    ``tests/navsim/test_episode_kernel.py`` compares its episodes with the step-wise loop's
+    bit for bit.
+    """
+    clock = _time.perf_counter
+    world, rec, lim, e, h = ep.world, ep.recorder, ep.scenario.limits, ep.state_array, ep.world.h
+    kernel, n, sensor, goal = ep.kernel(), lim.physics_substeps, world.sensor, ep.scenario.goal
+    c, log = world.compiled(), world.log
+    if log.python_post_solve_on and c.stepper.compiled_contacts:
+        log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
+    beams = c.beams
+    observe, empty, isfinite = world.observe, np.empty, math.isfinite
+    last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
+    while True:
+        t0 = clock()
+        try:
+            cmd = act(obs)
+        except Exception as exc:
+            ep.observed(obs, last_min)
+            return _act_failed(ep, exc)
         dt = clock() - t0
-        if _plain(cmd):  # ep.step(cmd, dt) without converting floats to floats
-            step_vw(cmd.v, cmd.w, dt, cmd.diagnostics)
-        else:
-            bad = _bad_command(cmd)
-            if bad is not None:
-                return ep.finish(Outcome.ERROR, f"{bad} at t={ep.time:.3f} s", bad)
-            ep.step(cmd, dt)
+        if (  # _plain(cmd), spelled out: the hot loop's one check of the command
+            type(cmd) is Command
+            and type(v := cmd.v) is float
+            and type(w := cmd.w) is float
+            and isfinite(v)
+            and isfinite(w)
+            and type(cmd.diagnostics) is MappingProxyType
+        ):
+            k = rec.rows
+            if k == rec.capacity:
+                rec.grow()
+            d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
+            ranges = empty(beams) if beams else _NO_FLOATS
+            steps = world.steps
+            shortest, code = kernel(n, steps, h, v, w, d, beams > 0, ranges, dt, last_min, e,
+                                    rec.descriptor, k)  # fmt: skip
+            steps += n  # World._compiled_done's moves (no moving polygons here)
+            if beams:
+                world._scanned = (steps, ranges, shortest)
+            world.steps = world._state_steps = steps
+            world._t_next = steps * h
+            rec.written(cmd.diagnostics)
+            ended = termination_reason(code, lim, goal) if code else None
+        else:  # not a plain command: the step-wise episode checks and steps it
+            ep.observed(obs, last_min)
+            result = _apply(ep, cmd, dt, ep.step_vw)
+            if isinstance(result, EpisodeResult):
+                return result
+            ended = None if result is None else (ep.outcome, "")
+            if ended is None and ep.check() is not None:
+                ended = (ep.outcome, "")
+        if ended is not None:
+            if ep.outcome is None:
+                ep.end(*ended)
+            ep.observe()
+            return ep.finish()
         if max_wall_time is not None and clock() - t_start > max_wall_time:
-            msg = f"exceeded the wall-time limit of {max_wall_time:g} s"
-            return ep.finish(Outcome.ERROR, f"{msg} at t={ep.time:.3f} s", msg)
+            ep.observed(obs, last_min)  # the last observation, as the step-wise loop has it
+            return _too_long(ep, max_wall_time)
+        obs = observe()
+        last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
+
+
+def _apply(ep: Episode, cmd: Any, dt: float, step_vw: Any) -> Outcome | EpisodeResult | None:
+    """Step ``cmd``; the outcome it led to, or the failed episode's result for a bad command."""
+    if _plain(cmd):  # ep.step(cmd, dt) without converting floats to floats
+        return step_vw(cmd.v, cmd.w, dt, cmd.diagnostics)
+    bad = _bad_command(cmd)
+    if bad is not None:
+        return ep.finish(Outcome.ERROR, f"{bad} at t={ep.time:.3f} s", bad)
+    return ep.step(cmd, dt)
+
+
+def _act_failed(ep: Episode, exc: Exception) -> EpisodeResult:
+    msg = f"act() raised {type(exc).__name__}: {exc}"
+    return ep.finish(Outcome.ERROR, f"{msg} at t={ep.time:.3f} s", msg)
+
+
+def _too_long(ep: Episode, max_wall_time: float) -> EpisodeResult:
+    msg = f"exceeded the wall-time limit of {max_wall_time:g} s"
+    return ep.finish(Outcome.ERROR, f"{msg} at t={ep.time:.3f} s", msg)

@@ -39,6 +39,31 @@ def timer_started(limits: Limits, start: Start, x: float, y: float) -> bool:
     return math.hypot(x - start.x, y - start.y) >= limits.timer_start_distance
 
 
+# what the rule decided, as a code (the compiled period, navsim.episode._kernel, gives these)
+RUNNING, GOAL, TIMEOUT, IDLE_TIMEOUT, STUCK = 0, 1, 2, 3, 4
+
+
+def termination_reason(code: int, limits: Limits, goal: Goal) -> tuple[Outcome, str]:
+    """The outcome and the one-line reason of a termination ``code`` (not :data:`RUNNING`)."""
+    if code == GOAL:
+        return Outcome.GOAL, f"within {goal.tolerance} m of the goal"
+    if code == TIMEOUT:
+        return Outcome.TIMEOUT, f"time limit of {limits.max_time:g} s reached"
+    if code == IDLE_TIMEOUT:
+        return (
+            Outcome.TIMEOUT,
+            f"did not move {limits.timer_start_distance:g} m from the start within "
+            f"{limits.max_time:g} s",
+        )
+    if code == STUCK:
+        return (
+            Outcome.STUCK,
+            f"no progress of {limits.stuck_progress:g} m toward the goal for "
+            f"{limits.stuck_time:g} s",
+        )
+    raise ValueError(f"not a termination code: {code!r}")
+
+
 def check_termination(
     progress: Progress, limits: Limits, goal: Goal, t: float, pose: Pose
 ) -> tuple[Progress, tuple[Outcome, str] | None]:
@@ -51,25 +76,31 @@ def check_termination(
     >>> check_termination(p, lim, goal, 5.0, Pose(0.5, 0.0, 0.0))[1][0]
     <Outcome.TIMEOUT: 'timeout'>
     """
-    d = math.hypot(pose.x - goal.x, pose.y - goal.y)
+    progress, code = termination_code(progress, limits, goal, t, pose.x, pose.y)
+    return progress, None if code == RUNNING else termination_reason(code, limits, goal)
+
+
+def termination_code(
+    progress: Progress, limits: Limits, goal: Goal, t: float, x: float, y: float
+) -> tuple[Progress, int]:
+    """:func:`check_termination` with the robot at (x, y) [m], as a code (the compiled twin's).
+
+    The distance to the goal is ``sqrt(dx * dx + dy * dy)``, not ``math.hypot`` (which differs
+    from a compiled ``hypot`` in the last bit for about one pair in 200), so that the compiled
+    period (:func:`navsim.episode._kernel.terminate`) decides bit for bit as this does.
+    """
+    dx, dy = x - goal.x, y - goal.y
+    d = math.sqrt(dx * dx + dy * dy)
     if d <= goal.tolerance:
-        return progress, (Outcome.GOAL, f"within {goal.tolerance} m of the goal")
+        return progress, GOAL
     eps = 1e-9 * limits.control_dt
     start = progress.timer_start
     if start is not None and t - start >= limits.max_time - eps:
-        return progress, (Outcome.TIMEOUT, f"time limit of {limits.max_time:g} s reached")
+        return progress, TIMEOUT
     if start is None and t >= limits.max_time - eps:
-        return progress, (
-            Outcome.TIMEOUT,
-            f"did not move {limits.timer_start_distance:g} m from the start within "
-            f"{limits.max_time:g} s",
-        )
+        return progress, IDLE_TIMEOUT
     if d < progress.best_distance - limits.stuck_progress:
-        return Progress(d, t, start), None
+        return Progress(d, t, start), RUNNING
     if limits.stuck_time is not None and t - progress.best_time >= limits.stuck_time - eps:
-        return progress, (
-            Outcome.STUCK,
-            f"no progress of {limits.stuck_progress:g} m toward the goal for "
-            f"{limits.stuck_time:g} s",
-        )
-    return progress, None
+        return progress, STUCK
+    return progress, RUNNING
