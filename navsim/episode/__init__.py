@@ -5,7 +5,9 @@
 * :mod:`navsim.episode.recorder`: the rows an episode records and the tables built from them;
 * :mod:`navsim.episode.loop`: :class:`Episode`, step by step (as the Gym env drives it);
 * :mod:`navsim.episode.run`: :func:`run_episode`, one episode to its end;
-* :mod:`navsim.episode.observe`: what an observer (the renderer) is shown.
+* :mod:`navsim.episode.observe`: what an observer (the renderer) is shown;
+* :mod:`navsim.episode.state`: what an episode remembers between periods, in one array;
+* :mod:`navsim.episode._kernel`: the compiled control period (numba; imported on first use).
 """
 
 from navsim.episode.loop import Episode

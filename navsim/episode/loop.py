@@ -44,6 +44,7 @@ from navsim.trajectory import ContactEvent, EpisodeResult, Outcome
 from navsim.world import World
 
 _NAN = math.nan
+_ZERO = Applied(0.0, 0.0, 0.0, 0.0)
 # The last specs that passed the check, by value: a check costs about 1 ms for 20 obstacles
 # and 20 ms for a BARN world, a lookup 0.2-0.5 ms (the harness's workers get a fresh but
 # equal spec object for every episode of a scenario).
@@ -132,6 +133,10 @@ class Episode:
             record_physics or observer is not None or lim.stop_on_contact
         )
         self._kernel: Any = None
+        # progress and command as Python objects for the Python period; the array holds the
+        # kernel's: _array_newer (the kernel ran last) or _array_stale (Python changed them)
+        self._array_newer = False
+        self._applied = _ZERO
         self.progress = start_progress(self.scenario.start, self._goal, lim)  # sets _compiled
         self._accel_limited = (
             self._robot.max_accel is not None or self._robot.max_yaw_accel is not None
@@ -161,32 +166,46 @@ class Episode:
     # ------------------------------------------------------------------ properties
     @property
     def progress(self) -> Progress:
-        """What the termination rule remembers (kept in the state array)."""
-        e = self._state
-        start = float(e[S.TIMER_START])
-        return Progress(
-            float(e[S.BEST_DISTANCE]),
-            float(e[S.BEST_TIME]),
-            None if math.isnan(start) else start,
-        )
+        """What the termination rule remembers."""
+        if self._array_newer:
+            self._pull()
+        return self._progress
 
     @progress.setter
     def progress(self, p: Progress) -> None:
-        e = self._state
-        e[S.BEST_DISTANCE], e[S.BEST_TIME] = p.best_distance, p.best_time
-        e[S.TIMER_START] = _NAN if p.timer_start is None else p.timer_start
-        self._compiled = self._compilable and p.timer_start is not None
-
-    @property
-    def state_array(self) -> np.ndarray:
-        """The state array the Python and the compiled periods share (:mod:`navsim.episode.state`)."""
-        return self._state
+        if self._array_newer:
+            self._pull()
+        self._progress = p
+        self._array_stale = True
+        self._timing = p.timer_start is not None  # read at every physics step: a plain bool
+        self._compiled = self._compilable and self._timing
 
     @property
     def applied(self) -> Applied:
         """The command applied in the last period (zero before the first)."""
-        v, w, vr, vl = self._state[S.APPLIED_V : S.APPLIED_VL + 1].tolist()
-        return Applied(v, w, vr, vl)
+        if self._array_newer:
+            self._pull()
+        return self._applied
+
+    def state_array(self) -> np.ndarray:
+        """The state array the compiled period reads and writes, up to date (it owns it next)."""
+        e = self._state
+        if self._array_stale:  # the Python period's progress and command into the array
+            p, a = self._progress, self._applied
+            e[S.TIMER_START] = _NAN if p.timer_start is None else p.timer_start
+            e[S.BEST_DISTANCE], e[S.BEST_TIME] = p.best_distance, p.best_time
+            e[S.APPLIED_V : S.APPLIED_VL + 1] = a.v, a.w, a.vr, a.vl
+            self._array_stale = False
+        self._array_newer = True
+        return e
+
+    def _pull(self) -> None:
+        """The compiled period's progress and command back into Python objects."""
+        e = self._state
+        start, best, best_t, v, w, vr, vl = e[S.TIMER_START : S.APPLIED_VL + 1].tolist()
+        self._progress = Progress(best, best_t, None if math.isnan(start) else start)
+        self._applied = Applied(v, w, vr, vl)
+        self._array_newer = False
 
     @property
     def time(self) -> float:
@@ -257,7 +276,8 @@ class Episode:
             if rec.rows == rec.capacity:
                 rec.grow()
             kernel = self._kernel or self.kernel()
-            extra = (act_time, self._last_min, self._state, rec.descriptor, rec.rows)
+            e = self._state if self._array_newer else self.state_array()
+            extra = (act_time, self._last_min, e, rec.descriptor, rec.rows)
             code = world.advance_compiled(kernel, v, w, lim.physics_substeps, extra)
             if code is not None:
                 rec.written(diagnostics)  # the row the kernel wrote
@@ -269,10 +289,13 @@ class Episode:
         applied = saturate(robot, v, w)  # eqs. 10-11, then the rate limits
         if self._accel_limited:
             applied = limit_acceleration(robot, self.applied, applied, lim.control_dt)
-        self._state[S.APPLIED_V : S.APPLIED_VL + 1] = applied.v, applied.w, applied.vr, applied.vl
+        elif self._array_newer:
+            self._pull()  # the progress too
+        self._applied = applied
+        self._array_stale = True
         self._record_control(v, w, diagnostics, applied, act_time)
         if not (  # nothing must look at every physics step: the compiled loop runs
-            self.progress.timer_start is None
+            not self._timing
             or self.record_physics
             or self.observer is not None
             or lim.stop_on_contact
@@ -319,7 +342,7 @@ class Episode:
     def _after_physics_step(self) -> bool:
         """Timer start, physics record, snapshot, contact stop; True when a contact ends it."""
         world = self.world
-        if self.progress.timer_start is None:
+        if not self._timing:
             p = world.robot.body.position
             if timer_started(self._limits, self.scenario.start, p.x, p.y):
                 self.progress = Progress(

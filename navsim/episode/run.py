@@ -163,7 +163,7 @@ def _compiled_loop(
     bit for bit.
     """
     clock = _time.perf_counter
-    world, rec, lim, e, h = ep.world, ep.recorder, ep.scenario.limits, ep.state_array, ep.world.h
+    world, rec, lim, e, h = ep.world, ep.recorder, ep.scenario.limits, ep.state_array(), ep.world.h
     kernel, n, sensor, goal = ep.kernel(), lim.physics_substeps, world.sensor, ep.scenario.goal
     c, log = world.compiled(), world.log
     if log.python_post_solve_on and c.stepper.compiled_contacts:

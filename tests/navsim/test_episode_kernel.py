@@ -246,14 +246,14 @@ def test_stepping_without_observing_records_the_pose_now():
         assert traj["x"].iloc[1] == pytest.approx(0.1 * 0.05 * 4 / 5, abs=1e-4)
 
 
-def test_the_applied_command_and_progress_live_in_the_state_array():
+def test_the_applied_command_and_the_progress_after_a_period():
     ep = Episode(scenario(goal={"x": 1.0, "y": 0.0}), seed=0)
     ep.observe()
     ep.check()
     ep.step_vw(0.1, 0.5)
     assert ep.applied == Applied(0.1, 0.5, 0.1 + 0.5 * 0.053 / 2, 0.1 - 0.5 * 0.053 / 2)
     assert ep.progress == Progress(1.0, 0.0, 0.0)
-    assert ep.state_array.shape == (S.SLOTS,)
+    assert ep.state_array().shape == (S.SLOTS,)
 
 
 def test_run_episode_hands_the_episode_to_the_compiled_loop(monkeypatch):
