@@ -253,7 +253,8 @@ class RangeSensor:
     def reading(self, ranges: np.ndarray, shortest: float) -> RangeScan:
         """The scan of ``ranges`` [m] (made read-only), whose shortest reading is ``shortest``."""
         self.last_min = shortest
-        ranges.setflags(write=False)
+        if ranges.flags.writeable:  # (a read-only view of the recorder's scans already is)
+            ranges.setflags(write=False)
         max_range, min_range, origin = self._fields
         return frozen_instance(RangeScan, {  # RangeScan(...), built in one step
             "angles": self.angles, "ranges": ranges, "max_range": max_range,

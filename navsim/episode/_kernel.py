@@ -49,8 +49,9 @@ from navsim.episode.termination import GOAL, IDLE_TIMEOUT, RUNNING, STUCK, TIMEO
 
 _STATE = [name for name, _, _ in DESCRIPTOR].index("out")  # the world's state array
 _TWO_PI = 2.0 * math.pi
-# the recorder's descriptor (navsim.episode.recorder.Recorder.descriptor): rows, times, states
-ROWS, TIMES, STATES = 0, 1, 2
+# the recorder's descriptor (navsim.episode.recorder.Recorder.descriptor): rows, times,
+# states, scans
+ROWS, TIMES, STATES, SCANS = 0, 1, 2, 3
 
 
 @numba.njit(cache=True, inline="always")
@@ -180,8 +181,10 @@ def control_period(  # noqa: PLR0913
     The first eight arguments are :func:`navsim._physkernel.period`'s (the world's descriptor
     ``d``; ``n`` steps of ``h`` [s] after ``steps`` done), then the controller's ``act_time``
     [s], the observation's shortest reading ``last_min`` [m] (NaN: none), the episode state
-    ``e`` and the recorder's descriptor ``rd`` with the row ``k`` to write. Returns the scan's shortest reading [m] (NaN without a scan) and the termination
-    code of the new state.
+    ``e`` and the recorder's descriptor ``rd`` with the row ``k`` to write. An empty
+    ``ranges`` with ``scan`` puts the scan in the recorder's row ``k`` of scans instead.
+    Returns the scan's shortest reading [m] (NaN without a scan) and the termination code of
+    the new state.
     """
     v, w, vr, vl = saturate(e, v_cmd, w_cmd)
     if not (math.isnan(e[MAX_ACCEL]) and math.isnan(e[MAX_YAW_ACCEL])):
@@ -189,5 +192,7 @@ def control_period(  # noqa: PLR0913
     e[APPLIED_V], e[APPLIED_W], e[APPLIED_VR], e[APPLIED_VL] = v, w, vr, vl
     state = f64_2d(d, _STATE)
     record(e, rd, k, steps * h, state, v_cmd, w_cmd, act_time, last_min)
+    if scan and ranges.shape[0] == 0:
+        ranges = f64_2d(rd, SCANS)[k]
     shortest = period(n, steps, h, v, w, d, scan, ranges)
     return shortest, terminate(e, (steps + n) * h, state[0, 0], state[0, 1])

@@ -147,6 +147,7 @@ class Episode:
             [m.id for m in self.world.movers],
             self.world.mover_state.shape[1],
             capacity=min(int(periods), 4096),
+            beams=0 if self.world.sensor is None else len(self.world.sensor.angles),
         )
         self._last_obs: Observation | None = None
         self._observed = -1  # the step count of the last observation

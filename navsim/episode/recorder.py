@@ -44,10 +44,17 @@ class Recorder:
             vy, then any others: the world's state rows), at least 5; kept whole, as a copy
             of a whole row is cheaper than of a slice, and cut to 5 in the tables.
         capacity: control rows to allocate at first (doubled whenever full).
+        beams: the scan's rays: the compiled period writes each period's scan in a row of
+            :attr:`scans` (read-only to everyone else; rows are never reused, so an
+            observation keeps its scan), 0 without a compiled scan.
     """
 
     def __init__(
-        self, obstacle_ids: Sequence[str] = (), state_width: int = _STATE, capacity: int = 64
+        self,
+        obstacle_ids: Sequence[str] = (),
+        state_width: int = _STATE,
+        capacity: int = 64,
+        beams: int = 0,
     ) -> None:
         if state_width < _STATE:
             raise ValueError(f"state_width must be at least {_STATE}, got {state_width}")
@@ -60,17 +67,27 @@ class Recorder:
         self._records = 0  # moving-obstacle records so far (<= rows + 1)
         self._obstacle_t = np.empty(self.capacity)
         self._obstacles = np.empty((self.capacity, len(self.ids), state_width))
+        self._beams = beams
+        self._scans = np.empty((self.capacity, beams))
+        self.scans = self._read_only(self._scans)
         self._physics = array("d")  # t, x, y, theta per physics step
         self._physics_t = array("d")
         self._physics_obstacles = array("d")
         self.descriptor = self._describe()
 
+    @staticmethod
+    def _read_only(a: np.ndarray) -> np.ndarray:
+        view = a.view()
+        view.setflags(write=False)
+        return view
+
     def _describe(self) -> np.ndarray:
-        """(address, rows, columns) of the rows, the record times and the records (flat rows)."""
+        """(address, rows, columns) of the rows, the record times, the records (flat), the scans."""
         cap = self.capacity
         return np.array(
             [self._rows.ctypes.data, cap, _WIDTH, self._obstacle_t.ctypes.data, cap, 0,
-             self._obstacles.ctypes.data, cap, len(self.ids) * self._width],
+             self._obstacles.ctypes.data, cap, len(self.ids) * self._width,
+             self._scans.ctypes.data, cap, self._beams],
             dtype=np.int64,
         )  # fmt: skip
 
@@ -80,6 +97,8 @@ class Recorder:
         self._rows = np.concatenate((self._rows, np.empty_like(self._rows)))
         self._obstacle_t = np.concatenate((self._obstacle_t, np.empty(cap)))
         self._obstacles = np.concatenate((self._obstacles, np.empty_like(self._obstacles)))
+        self._scans = np.empty((2 * cap, self._beams))  # new rows only: old scans stay put
+        self.scans = self._read_only(self._scans)
         self.capacity = 2 * cap
         self.descriptor = self._describe()
 

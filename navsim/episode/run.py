@@ -169,7 +169,7 @@ def _compiled_loop(
     if log.python_post_solve_on and c.stepper.compiled_contacts:
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
-    observe, empty, isfinite = world.observe, np.empty, math.isfinite
+    observe, isfinite = world.observe, math.isfinite
     last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
     while True:
         t0 = clock()
@@ -191,13 +191,13 @@ def _compiled_loop(
             if k == rec.capacity:
                 rec.grow()
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
-            ranges = empty(beams) if beams else _NO_FLOATS
             steps = world.steps
-            shortest, code = kernel(n, steps, h, v, w, d, beams > 0, ranges, dt, last_min, e,
-                                    rec.descriptor, k)  # fmt: skip
+            # the scan goes into the recorder's row k of scans (an empty ranges)
+            shortest, code = kernel(n, steps, h, v, w, d, beams > 0, _NO_FLOATS, dt, last_min,
+                                    e, rec.descriptor, k)  # fmt: skip
             steps += n  # World._compiled_done's moves (no moving polygons here)
             if beams:
-                world._scanned = (steps, ranges, shortest)
+                world._scanned = (steps, rec.scans[k], shortest)
             world.steps = world._state_steps = steps
             world._t_next = steps * h
             rec.written(cmd.diagnostics)

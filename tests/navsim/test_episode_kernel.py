@@ -299,3 +299,33 @@ def test_the_compiled_loop_checks_the_state_it_starts_from():
     for compiled in (True, False):
         result = _episode(spec, Constant(0.2, 0.0), compiled)
         assert (result.outcome, result.time) == (Outcome.GOAL, 0.05)
+
+
+class Keeper(Scripted):
+    """Scripted, keeping every scan it was given and a copy made when it was given."""
+
+    def reset(self, *, robot: Any, seed: int) -> None:
+        """Start with no scans."""
+        super().reset(robot=robot, seed=seed)
+        self.kept: list[tuple[np.ndarray, np.ndarray]] = []
+
+    def act(self, observation: Any) -> Command:
+        """Keep the scan, then act as Scripted."""
+        r = observation.scan.ranges
+        self.kept.append((r, r.copy()))
+        return super().act(observation)
+
+
+def test_kept_scans_are_read_only_and_never_overwritten():
+    runs = []
+    for compiled in (True, False):
+        ctrl = Keeper()
+        _episode(_scene(limits={"max_time": 260.0, "stuck_time": None}), ctrl, compiled)
+        runs.append(ctrl.kept)
+    compiled, python = runs
+    assert len(compiled) == len(python) > 4096  # the recorder grew on the way
+    for (kept, copy), (_, python_copy) in zip(compiled, python, strict=True):
+        assert not kept.flags.writeable
+        assert np.array_equal(kept, copy) and np.array_equal(copy, python_copy)
+    with pytest.raises(ValueError):
+        compiled[0][0][0] = 1.0
