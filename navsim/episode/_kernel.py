@@ -18,6 +18,7 @@ period (see :meth:`navsim.episode.loop.Episode.step_vw`).
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numba
 import numpy as np
@@ -196,3 +197,16 @@ def control_period(  # noqa: PLR0913
         ranges = f64_2d(rd, SCANS)[k]
     shortest = period(n, steps, h, v, w, d, scan, ranges)
     return shortest, terminate(e, (steps + n) * h, state[0, 0], state[0, 1])
+
+
+def entry_point(dispatcher: Any, args: tuple) -> Any:
+    """``dispatcher``'s compiled function for arguments of the types of ``args``, called direct.
+
+    A numba dispatcher types every argument at every call (about 0.3 us of 0.7 for
+    :func:`control_period`'s 13); its compiled overload's entry point only converts them. For a
+    loop that calls it again and again with arguments of the same types, after one call
+    through the dispatcher (which compiles or loads that overload). The dispatcher itself when
+    it has no such overload.
+    """
+    overload = dispatcher.overloads.get(tuple(numba.typeof(a) for a in args))
+    return dispatcher if overload is None else overload.entry_point

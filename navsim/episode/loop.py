@@ -317,6 +317,12 @@ class Episode:
             self._kernel = control_period
         return self._kernel
 
+    def kernel_entry(self, args: tuple) -> Any:
+        """:meth:`kernel` called direct for arguments like ``args`` (see ``_kernel.entry_point``)."""
+        from navsim.episode._kernel import entry_point  # lazy: numba only when needed
+
+        return entry_point(self.kernel(), args)
+
     def compiled_loop_ready(self) -> bool:
         """True when the rest of the episode can run as compiled periods with no Python between.
 

@@ -169,7 +169,7 @@ def _compiled_loop(
     if log.python_post_solve_on and c.stepper.compiled_contacts:
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
-    observe, isfinite = world.observe, math.isfinite
+    observe, isfinite, call = world.observe, math.isfinite, kernel
     last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
     while True:
         t0 = clock()
@@ -193,8 +193,10 @@ def _compiled_loop(
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
             steps = world.steps
             # the scan goes into the recorder's row k of scans (an empty ranges)
-            shortest, code = kernel(n, steps, h, v, w, d, beams > 0, _NO_FLOATS, dt, last_min,
-                                    e, rec.descriptor, k)  # fmt: skip
+            args = (n, steps, h, v, w, d, beams > 0, _NO_FLOATS, dt, last_min, e, rec.descriptor, k)
+            shortest, code = call(*args)
+            if call is kernel:  # from the second period on, without the dispatcher's checks
+                call = ep.kernel_entry(args)
             steps += n  # World._compiled_done's moves (no moving polygons here)
             if beams:
                 world._scanned = (steps, rec.scans[k], shortest)

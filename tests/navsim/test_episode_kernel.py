@@ -329,3 +329,15 @@ def test_kept_scans_are_read_only_and_never_overwritten():
         assert np.array_equal(kept, copy) and np.array_equal(copy, python_copy)
     with pytest.raises(ValueError):
         compiled[0][0][0] = 1.0
+
+
+def test_the_compiled_loop_calls_the_kernel_s_overload_direct():
+    from navsim.episode.run import _NO_FLOATS
+
+    _episode(_scene(), Scripted(), True)  # compiles (or loads) the overload
+    ep = Episode(_scene(), seed=0)
+    d, rd = ep.world.compiled().descriptor, ep.recorder.descriptor
+    args = (5, 5, 0.01, 0.05, 0.0, d, True, _NO_FLOATS, 0.0, 0.1, ep.state_array(), rd, 0)
+    assert ep.kernel_entry(args) is not ep.kernel()
+    other = (*args[:-1], 0.5)  # a float row index: no such overload, the dispatcher
+    assert ep.kernel_entry(other) is ep.kernel()
