@@ -153,6 +153,42 @@ def path_score(table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, p
     return best
 
 
+@numba.njit(cache=True, nogil=True)
+def path_below(
+    table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, pad, seed, threshold
+):  # type: ignore[no-untyped-def]  # noqa: PLR0913
+    """Whether :func:`path_score` is below ``threshold`` [m], exactly, without computing it.
+
+    Only the obstacles (and runs of points) whose bound is below the threshold are measured,
+    and the first clearance below it answers. Exact: a skipped one's clearance exceeds the
+    threshold, and a measured one's is the same float as the twin's whenever it is below.
+    """
+    if seed < 0:
+        return False
+    mx = circles[k, 0, 0] * c - circles[k, 0, 1] * s
+    my = circles[k, 0, 0] * s + circles[k, 0, 1] * c
+    rho = circles[k, 0, 2]
+    front = c == 1.0 and s == 0.0  # not rotated
+    j = seed
+    for i in range(obstacles.shape[1] + 1):
+        if i > 0:  # the seed first, then the others in order
+            j = i - 1
+            if j == seed:
+                continue
+            reach = threshold + rho + pad[j]
+            dx = obstacles[0, j] - mx
+            dy = obstacles[1, j] - my
+            if reach < 0.0 or dx * dx + dy * dy > reach * reach:
+                continue
+        clear = _clearance(
+            table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, j, front, pad,
+            threshold,
+        )  # fmt: skip
+        if clear < threshold:
+            return True
+    return False
+
+
 @numba.njit(cache=True, nogil=True, inline="always")
 def _clearance(table, circles, k, step, n_steps, obstacles, budget, r_r, c, s, j, front, pad, best):  # type: ignore[no-untyped-def]
     """``obstacle_clearance`` of obstacle ``j``, or a value above ``best`` if it is above it.
@@ -257,12 +293,14 @@ def guard_danger(clo, chi, gobs, table, circles, step, n_steps, samples, r_r, ma
     nd = nc
     if guard:
         first = (samples - 1) // 2
-        scores = np.empty(samples)
+        scores = np.empty(samples)  # only their signs matter (runs_below)
         pad, seed = pads(gobs, budget, r_r, n_steps * step)
         for k in range(samples):  # guard_scores
-            scores[k] = path_score(
-                table, circles, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0, pad, seed
-            )
+            below = path_below(
+                table, circles, first + k, step, n_steps, gobs, budget, r_r, 1.0, 0.0, pad, seed,
+                0.0,
+            )  # fmt: skip
+            scores[k] = -1.0 if below else 1.0
         nd = _runs_below(scores, samples, dlo, dhi, nd)
     nd = merge_sorted(dlo, dhi, nd)
     return budget, dlo[:nd].copy(), dhi[:nd].copy()

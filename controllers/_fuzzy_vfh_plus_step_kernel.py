@@ -32,6 +32,7 @@ from controllers._fuzzy_vfh_plus_kernel import (
     c_points,
     guard_danger,
     pads,
+    path_below,
     path_score,
 )
 
@@ -190,6 +191,20 @@ def _bearing_score(tables, circles, which, bearing, step, n, obstacles, budget, 
 
 
 @numba.njit(cache=True, nogil=True)
+def _bearing_below(
+    tables, circles, which, bearing, step, n, obstacles, budget, r_r, pad, seed, threshold
+):  # type: ignore[no-untyped-def]  # noqa: PLR0913
+    """:func:`_bearing_score` < ``threshold`` [m], exactly (``path_below``)."""
+    n_dirs = tables.shape[1]
+    m = int(math.floor((bearing + math.pi) * n_dirs / TWO_PI + 0.5)) % n_dirs
+    d = bearing - (-math.pi + m * (TWO_PI / n_dirs))
+    return path_below(
+        tables[which], circles[which], m, step, n, obstacles, budget, r_r, math.cos(d),
+        math.sin(d), pad, seed, threshold,
+    )  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
 def _goal_is_clear(
     target, goal_dist, gobs, budget, tables, circles, which, cfg, slack, factor, pad, seed
 ):  # type: ignore[no-untyped-def]  # noqa: PLR0913
@@ -200,8 +215,9 @@ def _goal_is_clear(
     if cfg[GUARD] == 0.0:
         return True
     n = _steps_to(goal_dist, cfg[SPEED], factor, cfg[STEP], tables.shape[2])
-    a = _bearing_score(tables, circles, which, target, cfg[STEP], n, gobs, budget, r_r, pad, seed)
-    return a >= slack
+    return not _bearing_below(
+        tables, circles, which, target, cfg[STEP], n, gobs, budget, r_r, pad, seed, slack
+    )
 
 
 @numba.njit(cache=True, nogil=True)
@@ -281,8 +297,9 @@ def _still_valid(phi, clo, chi, gobs, budget, tables, circles, n, cfg, slack, sp
     if cfg[GUARD] == 0.0:
         return True
     which = 1 if spot else 0
-    score = _bearing_score(tables, circles, which, phi, cfg[STEP], n, gobs, budget, cfg[R_R], pad, seed)  # fmt: skip
-    return score >= slack
+    return not _bearing_below(
+        tables, circles, which, phi, cfg[STEP], n, gobs, budget, cfg[R_R], pad, seed, slack
+    )
 
 
 @numba.njit(cache=True, nogil=True)
