@@ -22,14 +22,19 @@ from controllers._fuzzy_vfh_plus_track_kernel import track_scan_kernel
 
 @numba.njit(cache=True, nogil=True)
 def scan_step_kernel(  # noqa: PLR0913
-    r, c, s, ox, oy, max_range, x, y, th, closed, prev, dt, gap, tol, r_max, gate, smoothing,
-    deadband, velocities, tables, circles, slow, slow_circles, factors, fis, cfg, target,
-    goal_dist, D, half, committed, straight, blocked, spot, hit, grid, w_prev, period,
+    r, x, y, th, prev, dt, target, goal_dist, D, half, committed, straight, blocked, spot, hit,
+    grid, w_prev, period, c, s, ox, oy, max_range, closed, gap, tol, r_max, gate, smoothing,
+    deadband, velocities, tables, circles, slow, slow_circles, factors, fis, cfg,
 ):  # type: ignore[no-untyped-def]  # fmt: skip
     """(the step's packed result, the new tracks) of one scan.
 
-    The arguments: ``track_scan_kernel``'s, then ``velocities`` (False: every obstacle taken
-    as static), then ``step_kernel``'s from ``tables`` on (C's danger is the scan points').
+    What changes every step comes first: the ranges, the pose, the previous tracks and the
+    time since them (``track_scan_kernel``'s), then ``step_kernel``'s per-step arguments
+    (``target`` .. ``period``). Then what is fixed while the scan geometry is (built once,
+    ``_fuzzy_vfh_plus_step.scan_setup``): the rays' cosines and sines, the sensor's mount,
+    the range, 360 deg or not, the tracker's parameters, ``velocities`` (False: every
+    obstacle taken as static) and ``step_kernel``'s fixed inputs from ``tables`` on (C's
+    danger is the scan points').
     """
     pts, tracks, gobs = track_scan_kernel(
         r, c, s, ox, oy, max_range, x, y, th, closed, prev, dt, gap, tol, r_max, gate,

@@ -36,6 +36,7 @@ from controllers.fuzzy import SingletonFIS
 
 __all__ = [
     "Limits",
+    "ScanSetup",
     "Step",
     "StepPlan",
     "config_array",
@@ -43,6 +44,7 @@ __all__ = [
     "limit_yaw",
     "make_plan",
     "scan_control_step",
+    "scan_setup",
     "unpack",
 ]
 
@@ -211,11 +213,54 @@ def control_step(  # noqa: PLR0913
     return unpack(out)
 
 
+@dataclass(frozen=True)
+class ScanSetup:
+    """The tracker's inputs besides the scan and the pose, fixed while the scan geometry is.
+
+    Attributes:
+        geom: the ray geometry of ``ray_geometry`` (5, n).
+        max_range: the scan's range [m].
+        closed: the scan covers 360 deg.
+        shape: (sensor x, y, gap, tolerance) [m], as ``scan_obstacles`` takes it.
+        filt: (largest radius [m], gate [m], smoothing [-], deadband [m/s]).
+        velocities: predict obstacles at their velocities (False: all static).
+        args: the same, and the plan's arrays, as the kernel's trailing arguments.
+    """
+
+    geom: np.ndarray
+    max_range: float
+    closed: bool
+    shape: tuple[float, float, float, float]
+    filt: tuple[float, float, float, float]
+    velocities: bool
+    args: tuple
+
+
+def scan_setup(  # noqa: PLR0913
+    plan: StepPlan,
+    geom: np.ndarray,
+    max_range: float,
+    closed: bool,
+    shape: tuple[float, float, float, float],
+    filt: tuple[float, float, float, float],
+    velocities: bool,
+) -> ScanSetup:
+    """The :class:`ScanSetup` of a scan geometry (see its attributes)."""
+    args = (
+        geom[1], geom[2], shape[0], shape[1], max_range, closed, shape[2], shape[3], *filt,
+        velocities, plan.tables, plan.circles, plan.slow, plan.slow_circles, plan.factors,
+        plan.fis_rows, plan.config,
+    )  # fmt: skip
+    return ScanSetup(geom, max_range, closed, shape, filt, velocities, args)
+
+
 def scan_control_step(  # noqa: PLR0913
     plan: StepPlan,
-    scan: tuple[np.ndarray, np.ndarray, float, bool],
+    setup: ScanSetup,
+    r: np.ndarray,
     pose: tuple[float, float, float],
-    tracking: tuple[np.ndarray, float, tuple[float, ...], tuple[float, ...], bool],
+    prev: np.ndarray,
+    dt: float,
     state: tuple[float, float, float, float, float, bool, bool, bool, float, float],
     w_prev: float,
     period: float,
@@ -225,34 +270,29 @@ def scan_control_step(  # noqa: PLR0913
 
     Args:
         plan: the episode's fixed inputs.
-        scan: (ranges [m], the ray geometry of ``ray_geometry``, the range [m], the scan
-            covers 360 deg).
+        setup: the scan geometry's (:func:`scan_setup`).
+        r: the ranges [m].
         pose: the robot's x, y [m] and heading [rad].
-        tracking: (the previous tracks, the time since the last scan [s], the tracker's
-            (sensor x, y, gap, tolerance) and (largest radius, gate, smoothing, deadband),
-            ``velocities``), as ``_fuzzy_vfh_plus_track.scan_obstacles`` takes them.
+        prev: the previous tracks (k, 5), world frame.
+        dt: the time since the last scan [s].
         state: as :func:`control_step`.
         w_prev: the robot's yaw rate now [rad/s].
         period: the control period [s].
         compiled: one call of
             :func:`controllers._fuzzy_vfh_plus_scan_kernel.scan_step_kernel`; False: the
-            tracker's twins, then :func:`step_twin`.
+            tracker's twins (``_fuzzy_vfh_plus_track.scan_obstacles``), then
+            :func:`step_twin`.
     """
-    r, geom, max_range, closed = scan
-    prev, dt, shape, filt, velocities = tracking
     if not compiled:
         pts, tracks, gobs = scan_obstacles(
-            r, geom, max_range, pose, closed, prev, dt, shape, filt, False
-        )
-        if not velocities:
+            r, setup.geom, setup.max_range, pose, setup.closed, prev, dt, setup.shape,
+            setup.filt, False,
+        )  # fmt: skip
+        if not setup.velocities:
             pts[3:] = 0.0
             gobs[3:] = 0.0
         return step_twin(plan, pts, gobs, state, w_prev, period), tracks
-    out, tracks = scan_step_kernel(
-        r, geom[1], geom[2], *shape[:2], max_range, *pose, closed, prev, dt, *shape[2:], *filt,
-        velocities, plan.tables, plan.circles, plan.slow, plan.slow_circles, plan.factors,
-        plan.fis_rows, plan.config, *state, w_prev, period,
-    )  # fmt: skip
+    out, tracks = scan_step_kernel(r, *pose, prev, dt, *state, w_prev, period, *setup.args)
     return unpack(out), tracks
 
 

@@ -58,6 +58,7 @@ from controllers._fuzzy_vfh_plus_step import (
     limit_yaw,
     make_plan,
     scan_control_step,
+    scan_setup,
 )
 from controllers._fuzzy_vfh_plus_track import TRACK_COLUMNS, disc_obstacles
 from controllers.fuzzy import SingletonFIS
@@ -272,6 +273,10 @@ class FuzzyVFHPlus:
             self._geom, self._half, _ = ray_geometry(scan, D)
             self._angles = a
             self._closed = bool(a.size > 1 and (a[-1] - a[0]) + 2 * self._half > 2 * math.pi - 1e-9)
+            self._setup = scan_setup(
+                self._plan, self._geom, scan.max_range, self._closed,
+                (*scan.origin, *self._track_shape), self._track_filt, self.params.velocities,
+            )  # fmt: skip
         return self._geom, self._half
 
     def _beam_half(self, obs: Observation, D: float) -> float:
@@ -298,12 +303,14 @@ class FuzzyVFHPlus:
         if p.perception == "discs":
             ob = self._discs(obs)
             return control_step(self._plan, ob, ob, state, obs.w, period, p.compiled)
-        scan, pose = obs.scan, obs.pose
+        pose = obs.pose
         st, self._tracks = scan_control_step(
             self._plan,
-            (scan.ranges, self._geom, scan.max_range, self._closed),
+            self._setup,
+            obs.scan.ranges,
             (pose.x, pose.y, pose.theta),
-            (self._tracks, dt, (*scan.origin, *self._track_shape), self._track_filt, p.velocities),
+            self._tracks,
+            dt,
             state,
             obs.w,
             period,

@@ -25,7 +25,13 @@ from controllers import _fuzzy_vfh_plus_step_kernel as K
 from controllers._fuzzy_vfh_common import ray_geometry
 from controllers._fuzzy_vfh_plus_guard import arc_speed
 from controllers._fuzzy_vfh_plus_kernel import arc_speed_kernel
-from controllers._fuzzy_vfh_plus_step import Step, config_array, control_step, scan_control_step
+from controllers._fuzzy_vfh_plus_step import (
+    Step,
+    config_array,
+    control_step,
+    scan_control_step,
+    scan_setup,
+)
 from controllers._fuzzy_vfh_plus_track import disc_obstacles, scan_obstacles
 from controllers.fuzzy_vfh_plus import FuzzyVFHPlus, Params
 from navsim.checks import profile_robot, profile_sensor
@@ -191,17 +197,13 @@ def test_the_scan_kernel_equals_the_tracker_and_step_twins(r, prev, pose, dt, s,
     geom, half, _ = ray_geometry(_Scan(r), s[2])
     target, goal_dist, D, held, straight, blocked, spot, hit, grid, w_prev, period = s
     args = (target, goal_dist, D, half, held, straight, blocked, spot, hit, grid)
-    tracking = (
-        np.array(prev, dtype=float).reshape(-1, 5),
-        dt,
-        (0.0, 0.0, *ctrl._track_shape),
-        ctrl._track_filt,
-        velocities,
-    )
+    setup = scan_setup(
+        ctrl._plan, geom, SENSOR.max_range, True, (0.0, 0.0, *ctrl._track_shape),
+        ctrl._track_filt, velocities,
+    )  # fmt: skip
+    tracks = np.array(prev, dtype=float).reshape(-1, 5)
     got, want = (
-        scan_control_step(
-            ctrl._plan, (r, geom, SENSOR.max_range, True), pose, tracking, args, w_prev, period, c
-        )
+        scan_control_step(ctrl._plan, setup, r, pose, tracks, dt, args, w_prev, period, c)
         for c in (True, False)
     )
     assert _same(got[0], want[0]), (got[0], want[0])
