@@ -230,20 +230,27 @@ class World:
             self._run_compiled(float(v), float(w), k, k == n)
             n -= k
 
-    def periods_compilable(self) -> bool:
-        """True when every coming period can be one compiled call with no Python in between.
+    def periods_compilable(self, n: int) -> bool:
+        """True when every coming period of ``n`` steps can be one compiled call.
 
-        That is: the private binding and ``fast_step``, the very first step done, no external
-        movers' driver to ask and no moving polygons to refresh between calls (the loop of
-        :func:`navsim.episode.run.run_episode` then calls the kernel itself, see there).
+        That is: the private binding and ``fast_step``, the very first step done, no moving
+        polygons to refresh between calls, and the external movers' driver (if any) asked only
+        at period starts, by :meth:`update_movers` (its period a multiple of ``n`` steps). The
+        loop of :func:`navsim.episode.run.run_episode` then calls the kernel itself.
         """
+        ext = self._external
         return bool(
             self.fast_step
             and pm.FAST
             and self.steps
-            and self._external is None
             and not self._moving_polygons
+            and (ext is None or ext.steps % n == 0)
         )
+
+    def update_movers(self) -> None:
+        """Ask the external movers' driver now if its update is due (as :meth:`advance` does)."""
+        if self.steps == self._update_step:
+            self._update_external()
 
     def advance_compiled(self, period: Any, v: float, w: float, n: int, extra: tuple) -> Any:
         """:meth:`advance` through ``period``, if one compiled call can run the ``n`` steps now.
@@ -251,13 +258,17 @@ class World:
         ``period`` is a numba function that takes :func:`navsim._physkernel.period`'s
         arguments, then ``extra``, calls ``period`` with them (the robot driven at what it
         makes of (v, w)) and returns (its shortest reading, a result): the episode's compiled
-        control period (:mod:`navsim.episode._kernel`); ``v`` and ``w`` are floats. Returns
-        that result, or None, having done nothing, when the steps cannot run in one compiled
-        call (no private binding or ``fast_step``, the very first step, an update of the
-        external movers' driver on the way).
+        control period (:mod:`navsim.episode._kernel`); ``v`` and ``w`` are floats. Asks the
+        external movers' driver first when its update is due. Returns that result, or None,
+        having done nothing else, when the steps cannot run in one compiled call (no private
+        binding or ``fast_step``, the very first step, another update on the way).
         """
         steps = self.steps
-        if not (self.fast_step and pm.FAST and steps and 0 < n <= self._update_step - steps):
+        if not (self.fast_step and pm.FAST and steps and n > 0):
+            return None
+        if steps == self._update_step:  # the driver first, as advance() asks it
+            self._update_external()
+        if n > self._update_step - steps:
             return None
         descriptor, beams = self._prepare_compiled(True)
         ranges = np.empty(beams) if beams else NO_FLOATS

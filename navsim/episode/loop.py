@@ -333,7 +333,7 @@ class Episode:
             self._compiled
             and self.outcome is None
             and self._pending is None
-            and self.world.periods_compilable()
+            and self.world.periods_compilable(self._limits.physics_substeps)
         )
 
     def observed(self, obs: Observation, last_min: float) -> None:

@@ -170,6 +170,7 @@ def _compiled_loop(
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
     observe, isfinite, call = world.observe, math.isfinite, kernel
+    external = bool(world.movers) and any(m.external for m in world.movers)
     last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
     while True:
         t0 = clock()
@@ -190,6 +191,8 @@ def _compiled_loop(
             k = rec.rows
             if k == rec.capacity:
                 rec.grow()
+            if external:
+                world.update_movers()  # at a period start, as step_vw's call asks it
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
             steps = world.steps
             # the scan goes into the recorder's row k of scans (an empty ranges)

@@ -341,3 +341,20 @@ def test_the_compiled_loop_calls_the_kernel_s_overload_direct():
     assert ep.kernel_entry(args) is not ep.kernel()
     other = (*args[:-1], 0.5)  # a float row index: no such overload, the dispatcher
     assert ep.kernel_entry(other) is ep.kernel()
+
+
+CROWD = Path(__file__).resolve().parents[2] / "benchmarks/suites/scenarios/crowd-circle-5.yaml"
+
+
+@pytest.mark.parametrize("controller", ["go-to-goal", "vfh"])
+def test_crowd_episodes_equal_with_the_compiled_period_off(controller, monkeypatch):
+    pytest.importorskip("navground.sim")
+    from navsim.episode import run
+
+    spec = navsim.load_scenario(str(CROWD))
+    loops = []
+    real = run._compiled_loop
+    monkeypatch.setattr(run, "_compiled_loop", lambda *a: loops.append(1) or real(*a))
+    compiled, python = _episode(spec, controller, True), _episode(spec, controller, False)
+    _assert_same(compiled, python)
+    assert loops == [1]  # the driver's updates at period starts: the compiled loop ran
