@@ -176,13 +176,16 @@ def control_period(  # noqa: PLR0913
     e: np.ndarray,
     rd: np.ndarray,
     k: int,
+    rule: bool,
 ) -> tuple[float, int]:
     """One control period for the command (``v_cmd`` [m/s], ``w_cmd`` [rad/s]).
 
     The first eight arguments are :func:`navsim._physkernel.period`'s (the world's descriptor
     ``d``; ``n`` steps of ``h`` [s] after ``steps`` done), then the controller's ``act_time``
     [s], the observation's shortest reading ``last_min`` [m] (NaN: none), the episode state
-    ``e`` and the recorder's descriptor ``rd`` with the row ``k`` to write. An empty
+    ``e`` and the recorder's descriptor ``rd`` with the row ``k`` to write, and whether to
+    check the termination rule at the new state (``rule``; else the code is
+    :data:`~navsim.episode.termination.RUNNING` and the progress untouched). An empty
     ``ranges`` with ``scan`` puts the scan in the recorder's row ``k`` of scans instead.
     Returns the scan's shortest reading [m] (NaN without a scan) and the termination code of
     the new state.
@@ -196,6 +199,8 @@ def control_period(  # noqa: PLR0913
     if scan and ranges.shape[0] == 0:
         ranges = f64_2d(rd, SCANS)[k]
     shortest = period(n, steps, h, v, w, d, scan, ranges)
+    if not rule:
+        return shortest, RUNNING
     return shortest, terminate(e, (steps + n) * h, state[0, 0], state[0, 1])
 
 

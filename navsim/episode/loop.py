@@ -31,7 +31,6 @@ from navsim.episode.termination import (
     Progress,
     check_termination,
     start_progress,
-    termination_reason,
     timer_started,
 )
 from navsim.errors import SpecError
@@ -152,7 +151,6 @@ class Episode:
         self._last_obs: Observation | None = None
         self._observed = -1  # the step count of the last observation
         self._last_min = _NAN  # its shortest reading [m]
-        self._checked = -1  # the step count the compiled period found running
         self._pending: tuple[Outcome, str] | None = None
         self.outcome: Outcome | None = None
         self._reason = ""
@@ -245,8 +243,6 @@ class Episode:
         if self._pending is not None:
             return self._end(*self._pending)
         world = self.world
-        if self._checked == world.steps:  # the compiled period found the state running
-            return None
         t = world.steps * world.h  # self.time
         last = self._last_obs
         pose = last.pose if last is not None and last.time == t else world.robot_pose()
@@ -278,13 +274,10 @@ class Episode:
                 rec.grow()
             kernel = self._kernel or self.kernel()
             e = self._state if self._array_newer else self.state_array()
-            extra = (act_time, self._last_min, e, rec.descriptor, rec.rows)
-            code = world.advance_compiled(kernel, v, w, lim.physics_substeps, extra)
-            if code is not None:
+            # the rule is left to check(), as after a Python period (rule=False)
+            extra = (act_time, self._last_min, e, rec.descriptor, rec.rows, False)
+            if world.advance_compiled(kernel, v, w, lim.physics_substeps, extra) is not None:
                 rec.written(diagnostics)  # the row the kernel wrote
-                if code:  # the rule, at the new state
-                    return self._end(*termination_reason(code, lim, self._goal))
-                self._checked = world.steps
                 return None
         robot = self._robot
         applied = saturate(robot, v, w)  # eqs. 10-11, then the rate limits

@@ -196,7 +196,8 @@ def _compiled_loop(
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
             steps = world.steps
             # the scan goes into the recorder's row k of scans (an empty ranges)
-            args = (n, steps, h, v, w, d, beams > 0, _NO_FLOATS, dt, last_min, e, rec.descriptor, k)
+            args = (n, steps, h, v, w, d, beams > 0, _NO_FLOATS, dt, last_min, e, rec.descriptor,
+                    k, True)  # fmt: skip
             shortest, code = call(*args)
             if call is kernel:  # from the second period on, without the dispatcher's checks
                 call = ep.kernel_entry(args)

@@ -268,28 +268,34 @@ def test_run_episode_hands_the_episode_to_the_compiled_loop(monkeypatch):
     assert calls == [0.05]
 
 
-def _stepwise(spec: Any, compiled: bool) -> tuple[navsim.EpisodeResult, int]:
-    """An episode driven as the Gym env drives it: observe, check, step_vw."""
+def _stepwise(spec: Any, compiled: bool, check: bool = True) -> tuple[navsim.EpisodeResult, int]:
+    """An episode driven as the Gym env drives it (observe, check, step_vw); kernel periods."""
     old = Episode.compiled_period
     Episode.compiled_period = compiled
+    calls = []
     try:
         ep, ctrl = Episode(spec, seed=1), Scripted()
+        real = ep.world.advance_compiled
+        ep.world.advance_compiled = lambda *a: calls.append(1) or real(*a)
         ctrl.reset(robot=None, seed=0)
-        while True:
+        for _ in range(400):  # (8 s at most)
             obs = ep.observe()
-            if ep.check() is not None:
+            if check and ep.check() is not None:
                 break
             cmd = ctrl.act(obs)
-            ep.step_vw(cmd.v, cmd.w, 0.0, cmd.diagnostics)
-        return ep.finish(), ep._checked
+            if ep.step_vw(cmd.v, cmd.w, 0.0, cmd.diagnostics) is not None:
+                break
+        return ep.finish(Outcome.TIMEOUT, "test"), len(calls)
     finally:
         Episode.compiled_period = old
 
 
-def test_the_step_wise_episode_uses_the_compiled_period():
-    (a, checked), (b, none) = _stepwise(_scene(), True), _stepwise(_scene(), False)
+@pytest.mark.parametrize("check", [True, False])
+def test_the_step_wise_episode_uses_the_compiled_period(check):
+    # without check() the episode never ends by the rule, with either period
+    (a, periods), (b, none) = _stepwise(_scene(), True, check), _stepwise(_scene(), False, check)
     _assert_same(a, b)
-    assert checked > 0 and none == -1  # the compiled period ran (and found the state running)
+    assert periods > 100 and none == 0
 
 
 def test_the_compiled_loop_checks_the_state_it_starts_from():
@@ -337,9 +343,9 @@ def test_the_compiled_loop_calls_the_kernel_s_overload_direct():
     _episode(_scene(), Scripted(), True)  # compiles (or loads) the overload
     ep = Episode(_scene(), seed=0)
     d, rd = ep.world.compiled().descriptor, ep.recorder.descriptor
-    args = (5, 5, 0.01, 0.05, 0.0, d, True, _NO_FLOATS, 0.0, 0.1, ep.state_array(), rd, 0)
+    args = (5, 5, 0.01, 0.05, 0.0, d, True, _NO_FLOATS, 0.0, 0.1, ep.state_array(), rd, 0, True)
     assert ep.kernel_entry(args) is not ep.kernel()
-    other = (*args[:-1], 0.5)  # a float row index: no such overload, the dispatcher
+    other = (*args[:-2], 0.5, True)  # a float row index: no such overload, the dispatcher
     assert ep.kernel_entry(other) is ep.kernel()
 
 
