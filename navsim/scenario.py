@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import os
 import stat
+from collections import OrderedDict
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -284,3 +285,36 @@ __all__ = [
     "read_yaml",
     "validate_scenario",
 ]
+
+
+# The last specs that passed the check, by value: a check costs about 1 ms for 20 obstacles
+# and 20 ms for a BARN world, a lookup 0.2-0.5 ms (the harness's workers get a fresh but
+# equal spec object for every episode of a scenario).
+_CHECKED: OrderedDict[ScenarioSpec, None] = OrderedDict()
+_CHECKED_SIZE = 64
+
+
+def check_scenario(spec: ScenarioSpec) -> None:
+    """Check a spec built in Python as a scenario file is checked (once per spec value).
+
+    The rules are :func:`navsim.parse.validate_scenario`'s, a pure function of the spec, so
+    an equal spec that passed recently is not checked again.
+
+    Raises:
+        SpecError: one line naming the scenario and its first problem (instead of a failure
+            deep inside the world's construction, or a silently wrong episode).
+    """
+    try:
+        if spec in _CHECKED:
+            _CHECKED.move_to_end(spec)
+            return
+        key: ScenarioSpec | None = spec
+    except (TypeError, ValueError):  # a field that cannot be hashed: check it every time
+        key = None
+    problem = validate_scenario(spec)
+    if problem:
+        raise SpecError(f"scenario {spec.name or '(unnamed)'}: {problem}")
+    if key is not None:
+        _CHECKED[key] = None
+        if len(_CHECKED) > _CHECKED_SIZE:
+            _CHECKED.popitem(last=False)

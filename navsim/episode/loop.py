@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import math
 import time as _time
-from collections import OrderedDict
 from collections.abc import Mapping
 from typing import Any, ClassVar
 
@@ -33,48 +32,14 @@ from navsim.episode.termination import (
     start_progress,
     timer_started,
 )
-from navsim.errors import SpecError
-from navsim.parse import validate_scenario
 from navsim.robot import Applied, limit_acceleration, saturate
 from navsim.sampling import episode_streams, resolve
-from navsim.scenario import load_scenario
+from navsim.scenario import check_scenario, load_scenario
 from navsim.specs import ScenarioSpec
 from navsim.trajectory import ContactEvent, EpisodeResult, Outcome
 from navsim.world import World
 
 _NAN = math.nan
-_ZERO = Applied(0.0, 0.0, 0.0, 0.0)
-# The last specs that passed the check, by value: a check costs about 1 ms for 20 obstacles
-# and 20 ms for a BARN world, a lookup 0.2-0.5 ms (the harness's workers get a fresh but
-# equal spec object for every episode of a scenario).
-_CHECKED: OrderedDict[ScenarioSpec, None] = OrderedDict()
-_CHECKED_SIZE = 64
-
-
-def check_scenario(spec: ScenarioSpec) -> None:
-    """Check a spec built in Python as a scenario file is checked (once per spec value).
-
-    The rules are :func:`navsim.parse.validate_scenario`'s, a pure function of the spec, so
-    an equal spec that passed recently is not checked again.
-
-    Raises:
-        SpecError: one line naming the scenario and its first problem (instead of a failure
-            deep inside the world's construction, or a silently wrong episode).
-    """
-    try:
-        if spec in _CHECKED:
-            _CHECKED.move_to_end(spec)
-            return
-        key: ScenarioSpec | None = spec
-    except (TypeError, ValueError):  # a field that cannot be hashed: check it every time
-        key = None
-    problem = validate_scenario(spec)
-    if problem:
-        raise SpecError(f"scenario {spec.name or '(unnamed)'}: {problem}")
-    if key is not None:
-        _CHECKED[key] = None
-        if len(_CHECKED) > _CHECKED_SIZE:
-            _CHECKED.popitem(last=False)
 
 
 class Episode:
@@ -126,17 +91,14 @@ class Episode:
         self._limits = lim
         self._goal = self.scenario.goal
         self._robot = self.scenario.robot
-        self._state = S.episode_state(self._robot, self._goal, lim)  # shared with the kernel
         # the compiled period may run (when the time limit's clock runs; see step_vw)
         self._compilable = self.compiled_period and not (
             record_physics or observer is not None or lim.stop_on_contact
         )
         self._kernel: Any = None
-        # progress and command as Python objects for the Python period; the array holds the
-        # kernel's: _array_newer (the kernel ran last) or _array_stale (Python changed them)
-        self._array_newer = False
-        self._applied = _ZERO
-        self.progress = start_progress(self.scenario.start, self._goal, lim)  # sets _compiled
+        progress = start_progress(self.scenario.start, self._goal, lim)
+        self._periods = S.PeriodState(self._robot, self._goal, lim, progress)
+        self.progress = progress  # sets _timing and _compiled
         self._accel_limited = (
             self._robot.max_accel is not None or self._robot.max_yaw_accel is not None
         )
@@ -166,45 +128,22 @@ class Episode:
     @property
     def progress(self) -> Progress:
         """What the termination rule remembers."""
-        if self._array_newer:
-            self._pull()
-        return self._progress
+        return self._periods.progress
 
     @progress.setter
     def progress(self, p: Progress) -> None:
-        if self._array_newer:
-            self._pull()
-        self._progress = p
-        self._array_stale = True
+        self._periods.progress = p
         self._timing = p.timer_start is not None  # read at every physics step: a plain bool
         self._compiled = self._compilable and self._timing
 
     @property
     def applied(self) -> Applied:
         """The command applied in the last period (zero before the first)."""
-        if self._array_newer:
-            self._pull()
-        return self._applied
+        return self._periods.applied
 
     def state_array(self) -> np.ndarray:
-        """The state array the compiled period reads and writes, up to date (it owns it next)."""
-        e = self._state
-        if self._array_stale:  # the Python period's progress and command into the array
-            p, a = self._progress, self._applied
-            e[S.TIMER_START] = _NAN if p.timer_start is None else p.timer_start
-            e[S.BEST_DISTANCE], e[S.BEST_TIME] = p.best_distance, p.best_time
-            e[S.APPLIED_V : S.APPLIED_VL + 1] = a.v, a.w, a.vr, a.vl
-            self._array_stale = False
-        self._array_newer = True
-        return e
-
-    def _pull(self) -> None:
-        """The compiled period's progress and command back into Python objects."""
-        e = self._state
-        start, best, best_t, v, w, vr, vl = e[S.TIMER_START : S.APPLIED_VL + 1].tolist()
-        self._progress = Progress(best, best_t, None if math.isnan(start) else start)
-        self._applied = Applied(v, w, vr, vl)
-        self._array_newer = False
+        """The state array for a compiled period, up to date (see :class:`~.state.PeriodState`)."""
+        return self._periods.for_kernel()
 
     @property
     def time(self) -> float:
@@ -241,13 +180,13 @@ class Episode:
         if self.outcome is not None:
             return self.outcome
         if self._pending is not None:
-            return self._end(*self._pending)
+            return self.end(*self._pending)
         world = self.world
         t = world.steps * world.h  # self.time
         last = self._last_obs
         pose = last.pose if last is not None and last.time == t else world.robot_pose()
         self.progress, ended = check_termination(self.progress, self._limits, self._goal, t, pose)
-        return None if ended is None else self._end(*ended)
+        return None if ended is None else self.end(*ended)
 
     def step(self, command: Command, act_time: float = 0.0) -> Outcome | None:
         """Apply ``command`` for one control period; returns an outcome if the episode ended.
@@ -273,7 +212,7 @@ class Episode:
             if rec.rows == rec.capacity:
                 rec.grow()
             kernel = self._kernel or self.kernel()
-            e = self._state if self._array_newer else self.state_array()
+            e = self._periods.for_kernel()
             # the rule is left to check(), as after a Python period (rule=False)
             extra = (act_time, self._last_min, e, rec.descriptor, rec.rows, False)
             if world.advance_compiled(kernel, v, w, lim.physics_substeps, extra) is not None:
@@ -283,10 +222,7 @@ class Episode:
         applied = saturate(robot, v, w)  # eqs. 10-11, then the rate limits
         if self._accel_limited:
             applied = limit_acceleration(robot, self.applied, applied, lim.control_dt)
-        elif self._array_newer:
-            self._pull()  # the progress too
-        self._applied = applied
-        self._array_stale = True
+        self._periods.applied = applied
         self._record_control(v, w, diagnostics, applied, act_time)
         if not (  # nothing must look at every physics step: the compiled loop runs
             not self._timing
@@ -310,12 +246,6 @@ class Episode:
             self._kernel = control_period
         return self._kernel
 
-    def kernel_entry(self, args: tuple) -> Any:
-        """:meth:`kernel` called direct for arguments like ``args`` (see ``_kernel.entry_point``)."""
-        from navsim.episode._kernel import entry_point  # lazy: numba only when needed
-
-        return entry_point(self.kernel(), args)
-
     def compiled_loop_ready(self) -> bool:
         """True when the rest of the episode can run as compiled periods with no Python between.
 
@@ -334,10 +264,6 @@ class Episode:
         self._last_obs = obs
         self._observed = self.world.steps
         self._last_min = last_min
-
-    def end(self, outcome: Outcome, reason: str) -> Outcome:
-        """End the episode with ``outcome`` for ``reason`` (what :meth:`check` would do)."""
-        return self._end(outcome, reason)
 
     def _after_physics_step(self) -> bool:
         """Timer start, physics record, snapshot, contact stop; True when a contact ends it."""
@@ -416,7 +342,8 @@ class Episode:
             )
         )
 
-    def _end(self, outcome: Outcome, reason: str) -> Outcome:
+    def end(self, outcome: Outcome, reason: str) -> Outcome:
+        """End the episode with ``outcome`` for ``reason`` (as :meth:`check` does)."""
         self.outcome = outcome
         self._reason = reason
         return outcome
@@ -428,9 +355,9 @@ class Episode:
         if self._result is not None:
             return self._result
         if outcome is not None and self.outcome is None:
-            self._end(outcome, reason)
+            self.end(outcome, reason)
         if self.outcome is None:
-            self._end(Outcome.ERROR, reason or "episode finished before an outcome")
+            self.end(Outcome.ERROR, reason or "episode finished before an outcome")
         self._record_final_state()
         rec = self.recorder
         physics = phys_obst = None

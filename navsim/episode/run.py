@@ -200,7 +200,7 @@ def _compiled_loop(
                     k, True)  # fmt: skip
             shortest, code = call(*args)
             if call is kernel:  # from the second period on, without the dispatcher's checks
-                call = ep.kernel_entry(args)
+                call = _entry_point(ep, args)
             steps += n  # World._compiled_done's moves (no moving polygons here)
             if beams:
                 world._scanned = (steps, rec.scans[k], shortest)
@@ -208,14 +208,11 @@ def _compiled_loop(
             world._t_next = steps * h
             rec.written(cmd.diagnostics)
             ended = termination_reason(code, lim, goal) if code else None
-        else:  # not a plain command: the step-wise episode checks and steps it
-            ep.observed(obs, last_min)
-            result = _apply(ep, cmd, dt, ep.step_vw)
-            if isinstance(result, EpisodeResult):
-                return result
-            ended = None if result is None else (ep.outcome, "")
-            if ended is None and ep.check() is not None:
-                ended = (ep.outcome, "")
+        else:
+            ended = _stepwise_period(ep, cmd, dt, obs, last_min)
+            if isinstance(ended, EpisodeResult):
+                return ended
+            e = ep.state_array()  # the Python period's progress and command, for the kernel
         if ended is not None:
             if ep.outcome is None:
                 ep.end(*ended)
@@ -226,6 +223,30 @@ def _compiled_loop(
             return _too_long(ep, max_wall_time)
         obs = observe()
         last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
+
+
+def _stepwise_period(
+    ep: Episode, cmd: Any, dt: float, obs: Observation, last_min: float
+) -> EpisodeResult | tuple[Outcome | None, str] | None:
+    """A command that is not plain, checked and stepped by the step-wise episode.
+
+    Returns the failed episode's result (a bad command), the (outcome, reason) the period
+    ended with, or None.
+    """
+    ep.observed(obs, last_min)
+    result = _apply(ep, cmd, dt, ep.step_vw)
+    if isinstance(result, EpisodeResult):
+        return result
+    if result is None and ep.check() is None:
+        return None
+    return ep.outcome, ""
+
+
+def _entry_point(ep: Episode, args: tuple) -> Any:
+    """The episode's kernel called direct for arguments like ``args`` (``_kernel.entry_point``)."""
+    from navsim.episode._kernel import entry_point  # lazy: numba only when an episode runs
+
+    return entry_point(ep.kernel(), args)
 
 
 def _apply(ep: Episode, cmd: Any, dt: float, step_vw: Any) -> Outcome | EpisodeResult | None:

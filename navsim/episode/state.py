@@ -1,8 +1,8 @@
 """What an episode remembers from one control period to the next, in one float array.
 
-The Python period of :class:`navsim.episode.loop.Episode` and its compiled twin
-(:mod:`navsim.episode._kernel`) read and write the same array, so an episode can switch between
-them at any period: the robot's limits, the goal and the termination rule's limits (read
+The compiled period (:mod:`navsim.episode._kernel`) reads and writes one array
+(:class:`PeriodState` keeps it and the Python period's objects in step, so an episode can
+switch between the two at any period): the robot's limits, the goal and the termination rule's limits (read
 only), the rule's progress (the best distance so far, when it was reached, when the time
 limit's clock started) and the applied command.
 An unbounded limit and a clock not started yet are NaN.
@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from navsim.episode.termination import Progress
+from navsim.robot import Applied
 from navsim.specs import Goal, Limits, RobotSpec
 
 # robot limits [m/s, rad/s, m/s, m, m/s^2, rad/s^2]
@@ -49,3 +51,72 @@ def episode_state(robot: RobotSpec, goal: Goal, limits: Limits) -> np.ndarray:
     )
     e[TIMER_START] = math.nan
     return e
+
+
+_ZERO = Applied(0.0, 0.0, 0.0, 0.0)
+
+
+class PeriodState:
+    """The rule's progress and the applied command, for the Python and the compiled period.
+
+    The Python period reads and writes them as objects (:attr:`progress`, :attr:`applied`);
+    the compiled one in :attr:`array`, which :meth:`for_kernel` brings up to date before it
+    runs. Each side is copied to the other only when the other needs it: a Python period
+    after compiled ones reads the array back, a compiled period after Python ones writes it.
+
+    Args:
+        robot, goal, limits: the episode's (the array's read-only part).
+        progress: the rule's progress at the start.
+    """
+
+    def __init__(self, robot: RobotSpec, goal: Goal, limits: Limits, progress: Progress) -> None:
+        self.array = episode_state(robot, goal, limits)
+        self._progress, self._applied = progress, _ZERO
+        self._array_newer = False  # the kernel wrote the array since the objects were read
+        self._array_stale = True  # the objects changed since the array was written
+
+    @property
+    def progress(self) -> Progress:
+        """What the termination rule remembers."""
+        if self._array_newer:
+            self._pull()
+        return self._progress
+
+    @progress.setter
+    def progress(self, p: Progress) -> None:
+        if self._array_newer:
+            self._pull()
+        self._progress = p
+        self._array_stale = True
+
+    @property
+    def applied(self) -> Applied:
+        """The command applied in the last period (zero before the first)."""
+        if self._array_newer:
+            self._pull()
+        return self._applied
+
+    @applied.setter
+    def applied(self, a: Applied) -> None:
+        if self._array_newer:
+            self._pull()
+        self._applied = a
+        self._array_stale = True
+
+    def for_kernel(self) -> np.ndarray:
+        """The array, up to date, for a compiled period (which will have written it after)."""
+        e = self.array
+        if self._array_stale:
+            p, a = self._progress, self._applied
+            e[TIMER_START] = math.nan if p.timer_start is None else p.timer_start
+            e[BEST_DISTANCE], e[BEST_TIME] = p.best_distance, p.best_time
+            e[APPLIED_V : APPLIED_VL + 1] = a.v, a.w, a.vr, a.vl
+            self._array_stale = False
+        self._array_newer = True
+        return e
+
+    def _pull(self) -> None:
+        start, best, best_t, v, w, vr, vl = self.array[TIMER_START : APPLIED_VL + 1].tolist()
+        self._progress = Progress(best, best_t, None if math.isnan(start) else start)
+        self._applied = Applied(v, w, vr, vl)
+        self._array_newer = False

@@ -50,11 +50,11 @@ def test_the_gym_env_reports_it_at_reset():
 
 def test_a_valid_spec_runs_and_is_checked_once(monkeypatch):
     """Once per value: an equal copy (a harness worker unpickles one per episode) is known."""
-    from navsim.episode import loop
+    from navsim import scenario
 
     calls = []
-    real = loop.validate_scenario
-    monkeypatch.setattr(loop, "validate_scenario", lambda s: calls.append(s) or real(s))
+    real = scenario.validate_scenario
+    monkeypatch.setattr(scenario, "validate_scenario", lambda s: calls.append(s) or real(s))
     spec = _with(DiscObstacle(x=0.5125, y=0.0, radius=0.05, id="only-here"))
     for seed in (0, 1):
         Episode(spec, seed=seed)

@@ -338,15 +338,15 @@ def test_kept_scans_are_read_only_and_never_overwritten():
 
 
 def test_the_compiled_loop_calls_the_kernel_s_overload_direct():
-    from navsim.episode.run import _NO_FLOATS
+    from navsim.episode.run import _NO_FLOATS, _entry_point
 
     _episode(_scene(), Scripted(), True)  # compiles (or loads) the overload
     ep = Episode(_scene(), seed=0)
     d, rd = ep.world.compiled().descriptor, ep.recorder.descriptor
     args = (5, 5, 0.01, 0.05, 0.0, d, True, _NO_FLOATS, 0.0, 0.1, ep.state_array(), rd, 0, True)
-    assert ep.kernel_entry(args) is not ep.kernel()
+    assert _entry_point(ep, args) is not ep.kernel()
     other = (*args[:-2], 0.5, True)  # a float row index: no such overload, the dispatcher
-    assert ep.kernel_entry(other) is ep.kernel()
+    assert _entry_point(ep, other) is ep.kernel()
 
 
 CROWD = Path(__file__).resolve().parents[2] / "benchmarks/suites/scenarios/crowd-circle-5.yaml"
@@ -364,3 +364,21 @@ def test_crowd_episodes_equal_with_the_compiled_period_off(controller, monkeypat
     compiled, python = _episode(spec, controller, True), _episode(spec, controller, False)
     _assert_same(compiled, python)
     assert loops == [1]  # the driver's updates at period starts: the compiled loop ran
+
+
+class Mixed(Scripted):
+    """Scripted, but every third command is not plain (numpy floats, an int yaw rate)."""
+
+    def act(self, observation: Any) -> Command:
+        """Scripted's command, every third one with other number types."""
+        cmd = super().act(observation)
+        if self.k % 3 == 1:
+            return Command(np.float64(cmd.v), int(round(cmd.w)), cmd.diagnostics)
+        return cmd
+
+
+def test_commands_that_are_not_plain_mix_with_compiled_periods():
+    spec = _scene(limits={"max_time": 20.0, "stuck_time": 1.0, "stuck_progress": 0.01})
+    a, b = (_episode(spec, Mixed(), c) for c in (True, False))
+    _assert_same(a, b)
+    assert a.outcome is Outcome.STUCK  # the stuck rule's progress crossed both paths
