@@ -307,23 +307,11 @@ def guard_danger(clo, chi, gobs, table, circles, step, n_steps, samples, r_r, ma
 
 
 @numba.njit(cache=True, nogil=True)
-def danger_kernel(  # noqa: PLR0913
-    cobs: np.ndarray,  # (5, n) scan points (radius 0)
-    gobs: np.ndarray,  # (5, m) the guard's obstacles
-    D: float,
-    half: float,
-    table: np.ndarray,  # (directions, steps, 2): the paths driving on
-    circles: np.ndarray,  # (directions, 3): their enclosing circles
-    step: float,
-    n_steps: int,
-    samples: int,
-    r_r: float,
-    margin: float,
-    guard: bool,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def danger_kernel(cobs, gobs, D, half, table, circles, step, n_steps, samples, r_r, margin, guard):  # type: ignore[no-untyped-def]  # noqa: PLR0913
     """(C's danger lo, hi, the points inside C, the budgets, all danger lo, hi) of scan points.
 
-    :func:`c_points` then :func:`guard_danger`.
+    :func:`c_points` then :func:`guard_danger`; ``table`` (directions, steps, 2): the paths
+    driving on, ``circles`` their circles (``path_circles``).
     """
     lo, hi, inside = c_points(cobs, D, half)
     budget, dlo, dhi = guard_danger(

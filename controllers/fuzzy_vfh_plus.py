@@ -304,18 +304,11 @@ class FuzzyVFHPlus:
             ob = self._discs(obs)
             return control_step(self._plan, ob, ob, state, obs.w, period, p.compiled)
         pose = obs.pose
+        xyt = (pose.x, pose.y, pose.theta)
         st, self._tracks = scan_control_step(
-            self._plan,
-            self._setup,
-            obs.scan.ranges,
-            (pose.x, pose.y, pose.theta),
-            self._tracks,
-            dt,
-            state,
-            obs.w,
-            period,
-            p.compiled,
-        )
+            self._plan, self._setup, obs.scan.ranges, xyt, self._tracks, dt, state, obs.w,
+            period, p.compiled,
+        )  # fmt: skip
         return st
 
     def _yaw_law(self, err: float, w_prev: float) -> float:
