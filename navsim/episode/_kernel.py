@@ -196,8 +196,8 @@ def control_period(  # noqa: PLR0913
     e[APPLIED_V], e[APPLIED_W], e[APPLIED_VR], e[APPLIED_VL] = v, w, vr, vl
     state = f64_2d(d, _STATE)
     record(e, rd, k, steps * h, state, v_cmd, w_cmd, act_time, last_min)
-    if scan and ranges.shape[0] == 0:
-        ranges = f64_2d(rd, SCANS)[k]
+    if scan and ranges.shape[0] == 0:  # the block's row of k (its first row is rd's last)
+        ranges = f64_2d(rd, SCANS)[k - rd[3 * SCANS + 3]]
     shortest = period(n, steps, h, v, w, d, scan, ranges)
     if not rule:
         return shortest, RUNNING

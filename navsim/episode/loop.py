@@ -209,8 +209,8 @@ class Episode:
         lim = self._limits
         if self._compiled and self._observed == world.steps:
             rec = self.recorder
-            if rec.rows == rec.capacity:
-                rec.grow()
+            if rec.rows >= rec.room:
+                rec.make_room()
             kernel = self._kernel or self.kernel()
             e = self._periods.for_kernel()
             # the rule is left to check(), as after a Python period (rule=False)

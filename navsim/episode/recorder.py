@@ -33,6 +33,7 @@ OBSTACLE_COLUMNS = ["t", "id", "x", "y", "theta", "vx", "vy"]
 PHYSICS_COLUMNS = ["t", "x", "y", "theta"]
 _WIDTH = len(ROW_COLUMNS) + 1  # and min_range
 _STATE = 5  # x, y, theta, vx, vy of an obstacle
+SCAN_BLOCK = 256  # the compiled loop's scans per block
 
 
 class Recorder:
@@ -44,9 +45,11 @@ class Recorder:
             vy, then any others: the world's state rows), at least 5; kept whole, as a copy
             of a whole row is cheaper than of a slice, and cut to 5 in the tables.
         capacity: control rows to allocate at first (doubled whenever full).
-        beams: the scan's rays: the compiled period writes each period's scan in a row of
-            :attr:`scans` (read-only to everyone else; rows are never reused, so an
-            observation keeps its scan), 0 without a compiled scan.
+        beams: the scan's rays: the compiled loop has each period's scan written in a row
+            of :attr:`scans`, a block of :data:`SCAN_BLOCK` rows from row :attr:`scan_base`
+            (read-only to everyone else; a full block is replaced, never refilled, so an
+            observation keeps its scan and the block lives as long as one does), 0 without a
+            compiled scan.
     """
 
     def __init__(
@@ -68,8 +71,10 @@ class Recorder:
         self._obstacle_t = np.empty(self.capacity)
         self._obstacles = np.empty((self.capacity, len(self.ids), state_width))
         self._beams = beams
-        self._scans = np.empty((self.capacity, beams))
+        self.scan_base = 0
+        self._scans = np.empty((SCAN_BLOCK, beams))
         self.scans = self._read_only(self._scans)
+        self.room = min(self.capacity, SCAN_BLOCK)  # the row where make_room() is due
         self._physics = array("d")  # t, x, y, theta per physics step
         self._physics_t = array("d")
         self._physics_obstacles = array("d")
@@ -82,12 +87,13 @@ class Recorder:
         return view
 
     def _describe(self) -> np.ndarray:
-        """(address, rows, columns) of the rows, the record times, the records (flat), the scans."""
+        """The arrays' (address, rows, columns), then the scan block's first row (and room)."""
         cap = self.capacity
+        self.room = min(cap, self.scan_base + SCAN_BLOCK)
         return np.array(
             [self._rows.ctypes.data, cap, _WIDTH, self._obstacle_t.ctypes.data, cap, 0,
              self._obstacles.ctypes.data, cap, len(self.ids) * self._width,
-             self._scans.ctypes.data, cap, self._beams],
+             self._scans.ctypes.data, SCAN_BLOCK, self._beams, self.scan_base],
             dtype=np.int64,
         )  # fmt: skip
 
@@ -97,9 +103,18 @@ class Recorder:
         self._rows = np.concatenate((self._rows, np.empty_like(self._rows)))
         self._obstacle_t = np.concatenate((self._obstacle_t, np.empty(cap)))
         self._obstacles = np.concatenate((self._obstacles, np.empty_like(self._obstacles)))
-        self._scans = np.empty((2 * cap, self._beams))  # new rows only: old scans stay put
-        self.scans = self._read_only(self._scans)
         self.capacity = 2 * cap
+        self.descriptor = self._describe()
+
+    def make_room(self) -> None:
+        """Room for the compiled period's row :attr:`rows` (and its scan): due at :attr:`room`."""
+        k = self.rows
+        while k >= self.capacity:
+            self.grow()
+        if k - self.scan_base >= SCAN_BLOCK:  # a new block; the old one lives while viewed
+            self.scan_base = k
+            self._scans = np.empty((SCAN_BLOCK, self._beams))
+            self.scans = self._read_only(self._scans)
         self.descriptor = self._describe()
 
     def control_row(self, row: Sequence[float], diagnostics: Mapping[str, float]) -> None:

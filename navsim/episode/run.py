@@ -188,9 +188,9 @@ def _compiled_loop(
             and isfinite(w)
             and type(cmd.diagnostics) is MappingProxyType
         ):
+            if rec.rows >= rec.room:
+                rec.make_room()
             k = rec.rows
-            if k == rec.capacity:
-                rec.grow()
             if external:
                 world.update_movers()  # at a period start, as step_vw's call asks it
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
@@ -203,7 +203,7 @@ def _compiled_loop(
                 call = _entry_point(ep, args)
             steps += n  # World._compiled_done's moves (no moving polygons here)
             if beams:
-                world._scanned = (steps, rec.scans[k], shortest)
+                world._scanned = (steps, rec.scans[k - rec.scan_base], shortest)
             world.steps = world._state_steps = steps
             world._t_next = steps * h
             rec.written(cmd.diagnostics)

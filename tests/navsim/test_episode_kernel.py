@@ -382,3 +382,19 @@ def test_commands_that_are_not_plain_mix_with_compiled_periods():
     a, b = (_episode(spec, Mixed(), c) for c in (True, False))
     _assert_same(a, b)
     assert a.outcome is Outcome.STUCK  # the stuck rule's progress crossed both paths
+
+
+def test_the_scan_blocks_are_replaced_not_refilled():
+    from navsim.episode.recorder import SCAN_BLOCK, Recorder
+
+    rec = Recorder(capacity=8, beams=3)
+    first = rec.scans
+    for _ in range(SCAN_BLOCK + 1):  # Python periods up to past the first block
+        rec.control_row((0.0,) * 14, {})
+    assert rec.rows >= rec.room  # due: the compiled period makes room first
+    rec.make_room()
+    assert rec.scan_base == SCAN_BLOCK + 1 and rec.scans is not first
+    assert rec.capacity >= rec.rows + 1 and rec.room == min(
+        rec.capacity, rec.scan_base + SCAN_BLOCK
+    )
+    assert rec.descriptor[-1] == rec.scan_base
