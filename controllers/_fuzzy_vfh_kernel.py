@@ -219,8 +219,9 @@ def _key_less(p1, t1, s1, i1, p2, t2, s2, i2):  # type: ignore[no-untyped-def]
 
 
 # --------------------------------------------------------------------------- fuzzy-vfh+'s guard
-# fuzzy-vfh+'s hot loop (about 90 % of its act() in plain Python), kept in this module of the
-# kernel layer. Twin: controllers._fuzzy_vfh_plus_guard.path_clearance, path by path.
+# The guard's clearances along its paths, for fuzzy-vfh+'s Python steer path (its compiled step
+# has its own, in _fuzzy_vfh_plus_step_kernel), kept in this module of the kernel layer. Twin:
+# controllers._fuzzy_vfh_plus_guard.path_clearance, path by path.
 @numba.njit(cache=True, nogil=True)
 def guard_path_clearances(  # noqa: PLR0913
     paths: np.ndarray,  # (k, steps, 2)
