@@ -388,3 +388,11 @@ def period(
                              next_pos, ints, int_num, acols, arbiters, sums, columns, bodies,
                              out, circle_index, circle_rows, circles, f64_1d(d, 18), f64_1d(d, 19),
                              f64_2d(d, 20), f64_1d(d, 21), i64_1d(d, 22), i64_1d(d, 23), ranges)  # fmt: skip
+
+
+@numba.njit(cache=True)
+def period_pair(
+    n: int, steps: int, h: float, v: float, w: float, d: np.ndarray, scan: bool, ranges: np.ndarray
+) -> tuple[float, int]:
+    """:func:`period` and 0: the (shortest reading, result) a world's compiled call reads."""
+    return period(n, steps, h, v, w, d, scan, ranges), 0

@@ -270,37 +270,32 @@ class World:
             self._update_external()
         if n > self._update_step - steps:
             return None
-        descriptor, beams = self._prepare_compiled(True)
-        ranges = np.empty(beams) if beams else NO_FLOATS
-        shortest, result = period(n, steps, self.h, v, w, descriptor, beams > 0, ranges, *extra)
-        self._compiled_done(steps + n, beams, ranges, shortest)
-        return result
+        return self._call_compiled(period, v, w, n, True, extra)
 
     def _run_compiled(self, v: float, w: float, n: int, scan: bool) -> None:
         """``n`` compiled steps, then the state at their end (and its scan if ``scan``)."""
-        descriptor, beams = self._prepare_compiled(scan)
-        steps = self.steps
-        ranges = np.empty(beams) if beams else NO_FLOATS
-        shortest = self._period(n, steps, self.h, v, w, descriptor, beams > 0, ranges)
-        self._compiled_done(steps + n, beams, ranges, shortest)
+        self._call_compiled(self._period_pair, v, w, n, scan, ())
 
-    def _prepare_compiled(self, scan: bool) -> tuple[np.ndarray, int]:
-        """The compiled call's descriptor and beam count (0: no scan); Python's sums off."""
+    def _call_compiled(
+        self, period: Any, v: float, w: float, n: int, scan: bool, extra: tuple
+    ) -> Any:
+        """One compiled call of ``period`` (returning (shortest reading, result)); the result."""
         log, c = self.log, self._compiled_world or self._compiled()
         descriptor = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
         if log.python_post_solve_on and c.stepper.compiled_contacts:
             log.python_post_solve(False)  # the kernel adds the contact sums
-        return descriptor, c.beams if scan else 0
-
-    def _compiled_done(self, steps: int, beams: int, ranges: np.ndarray, shortest: float) -> None:
-        """After a compiled call that ended at ``steps``: its scan kept, the counters moved."""
+        beams = c.beams if scan else 0
+        steps = self.steps
+        ranges = np.empty(beams) if beams else NO_FLOATS
+        shortest, result = period(n, steps, self.h, v, w, descriptor, beams > 0, ranges, *extra)
+        steps += n
         if beams:
             self._scanned = (steps, ranges, shortest)
-        self.steps = steps
+        self.steps = self._state_steps = steps
         self._t_next = steps * self.h
-        self._state_steps = steps
         if self._moving_polygons:
             self.geometry.refresh_polygons(self._state)
+        return result
 
     def compiled(self) -> CompiledWorld:
         """The compiled path's arrays (built on first use; pymunk 7's private binding only)."""
@@ -312,7 +307,7 @@ class World:
             self._compiled_world = CompiledWorld(self.space, self.robot, self._driven,
                                                  self._next_pos, self._state_bodies, self._state,
                                                  self.geometry, self.sensor)  # fmt: skip
-            self._period = kernel().period
+            self._period_pair = kernel().period_pair
         return self._compiled_world
 
     # ------------------------------------------------------------------ state

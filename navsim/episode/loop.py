@@ -96,6 +96,7 @@ class Episode:
             record_physics or observer is not None or lim.stop_on_contact
         )
         self._kernel: Any = None
+        self._call: Any = None  # the kernel's overload for step_vw's arguments, once known
         progress = start_progress(self.scenario.start, self._goal, lim)
         self._periods = S.PeriodState(self._robot, self._goal, lim, progress)
         self.progress = progress  # sets _timing and _compiled
@@ -181,11 +182,14 @@ class Episode:
             return self.outcome
         if self._pending is not None:
             return self.end(*self._pending)
-        world = self.world
+        world, periods = self.world, self._periods
         t = world.steps * world.h  # self.time
         last = self._last_obs
         pose = last.pose if last is not None and last.time == t else world.robot_pose()
-        self.progress, ended = check_termination(self.progress, self._limits, self._goal, t, pose)
+        # the rule never starts the clock, so the progress goes straight to its keeper
+        periods.progress, ended = check_termination(
+            periods.progress, self._limits, self._goal, t, pose
+        )
         return None if ended is None else self.end(*ended)
 
     def step(self, command: Command, act_time: float = 0.0) -> Outcome | None:
@@ -207,17 +211,9 @@ class Episode:
             raise RuntimeError("the episode is over")
         world = self.world
         lim = self._limits
-        if self._compiled and self._observed == world.steps:
-            rec = self.recorder
-            if rec.rows >= rec.room:
-                rec.make_room()
-            kernel = self._kernel or self.kernel()
-            e = self._periods.for_kernel()
-            # the rule is left to check(), as after a Python period (rule=False)
-            extra = (act_time, self._last_min, e, rec.descriptor, rec.rows, False)
-            if world.advance_compiled(kernel, v, w, lim.physics_substeps, extra) is not None:
-                rec.written(diagnostics)  # the row the kernel wrote
-                return None
+        if self._compiled and self._observed == world.steps and self._compiled_step(v, w, act_time):
+            self.recorder.written(diagnostics)  # the row the kernel wrote
+            return None
         robot = self._robot
         applied = saturate(robot, v, w)  # eqs. 10-11, then the rate limits
         if self._accel_limited:
@@ -237,6 +233,28 @@ class Episode:
             if self._after_physics_step():
                 return self.check()
         return None
+
+    def _compiled_step(self, v: float, w: float, act_time: float) -> bool:
+        """The period through the kernel, if the world can run it in one call (True if it did).
+
+        The termination rule is left to :meth:`check`, as after a Python period (``rule``
+        False), so a caller that steps without checking gets the same episode either way.
+        """
+        world, rec = self.world, self.recorder
+        if rec.rows >= rec.room:
+            rec.make_room()
+        extra = (act_time, self._last_min, self._periods.for_kernel(False), rec.descriptor,
+                 rec.rows, False)  # fmt: skip
+        call = self._call or self.kernel()
+        n = self._limits.physics_substeps
+        if world.advance_compiled(call, v, w, n, extra) is None:
+            return False
+        if self._call is None:  # from the next period on, without the dispatcher's checks
+            from navsim.episode._kernel import entry_point  # lazy: numba only when needed
+
+            like = (n, 0, world.h, float(v), float(w), world.compiled().descriptor, True)
+            self._call = entry_point(call, (*like, np.empty(0), *extra))
+        return True
 
     def kernel(self) -> Any:
         """:func:`navsim.episode._kernel.control_period` (imported, so compiled, on first use)."""

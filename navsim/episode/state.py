@@ -72,51 +72,51 @@ class PeriodState:
     def __init__(self, robot: RobotSpec, goal: Goal, limits: Limits, progress: Progress) -> None:
         self.array = episode_state(robot, goal, limits)
         self._progress, self._applied = progress, _ZERO
-        self._array_newer = False  # the kernel wrote the array since the objects were read
-        self._array_stale = True  # the objects changed since the array was written
+        # each part: the kernel wrote it since the object was read (newer), or the object
+        # changed since the array was written (stale)
+        self._progress_newer = self._applied_newer = False
+        self._progress_stale = self._applied_stale = True
 
     @property
     def progress(self) -> Progress:
         """What the termination rule remembers."""
-        if self._array_newer:
-            self._pull()
+        if self._progress_newer:
+            start, best, best_t = self.array[TIMER_START : BEST_TIME + 1].tolist()
+            self._progress = Progress(best, best_t, None if math.isnan(start) else start)
+            self._progress_newer = False
         return self._progress
 
     @progress.setter
     def progress(self, p: Progress) -> None:
-        if self._array_newer:
-            self._pull()
-        self._progress = p
-        self._array_stale = True
+        if p is self._progress and not self._progress_newer:
+            return  # the rule left it as it was: nothing to copy
+        self._progress, self._progress_newer, self._progress_stale = p, False, True
 
     @property
     def applied(self) -> Applied:
         """The command applied in the last period (zero before the first)."""
-        if self._array_newer:
-            self._pull()
+        if self._applied_newer:
+            self._applied = Applied(*self.array[APPLIED_V : APPLIED_VL + 1].tolist())
+            self._applied_newer = False
         return self._applied
 
     @applied.setter
     def applied(self, a: Applied) -> None:
-        if self._array_newer:
-            self._pull()
-        self._applied = a
-        self._array_stale = True
+        self._applied, self._applied_newer, self._applied_stale = a, False, True
 
-    def for_kernel(self) -> np.ndarray:
-        """The array, up to date, for a compiled period (which will have written it after)."""
+    def for_kernel(self, rule: bool = True) -> np.ndarray:
+        """The array, up to date, for a compiled period (which writes the command; with ``rule``, the progress)."""
         e = self.array
-        if self._array_stale:
-            p, a = self._progress, self._applied
+        if self._progress_stale:
+            p = self._progress
             e[TIMER_START] = math.nan if p.timer_start is None else p.timer_start
             e[BEST_DISTANCE], e[BEST_TIME] = p.best_distance, p.best_time
+            self._progress_stale = False
+        if self._applied_stale:
+            a = self._applied
             e[APPLIED_V : APPLIED_VL + 1] = a.v, a.w, a.vr, a.vl
-            self._array_stale = False
-        self._array_newer = True
+            self._applied_stale = False
+        self._applied_newer = True
+        if rule:
+            self._progress_newer = True
         return e
-
-    def _pull(self) -> None:
-        start, best, best_t, v, w, vr, vl = self.array[TIMER_START : APPLIED_VL + 1].tolist()
-        self._progress = Progress(best, best_t, None if math.isnan(start) else start)
-        self._applied = Applied(v, w, vr, vl)
-        self._array_newer = False
