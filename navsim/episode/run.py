@@ -201,7 +201,7 @@ def _compiled_loop(
             shortest, code = call(*args)
             if call is kernel:  # from the second period on, without the dispatcher's checks
                 call = _entry_point(ep, args)
-            steps += n  # World._compiled_done's moves (no moving polygons here)
+            steps += n  # World._call_compiled's moves (no moving polygons here)
             if beams:
                 world._scanned = (steps, rec.scans[k - rec.scan_base], shortest)
             world.steps = world._state_steps = steps
