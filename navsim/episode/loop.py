@@ -24,7 +24,7 @@ import numpy as np
 
 from navsim.control import NO_DIAGNOSTICS, Command, Observation, OverlayHook
 from navsim.episode import state as S
-from navsim.episode.observe import Snapshot
+from navsim.episode.observe import snapshot
 from navsim.episode.recorder import Recorder
 from navsim.episode.termination import (
     Progress,
@@ -338,27 +338,9 @@ class Episode:
 
     def _offer_snapshot(self, final: bool = False) -> None:
         obs = self.observer
-        if obs is None or not (final or obs.wants(self.time)):
-            return
-        w = self.world
-        states = {oid: (x, y, th, vx, vy) for oid, x, y, th, vx, vy in w.mover_states()}
-        for ob in self.scenario.obstacles:
-            if ob.id not in states and hasattr(ob, "x"):
-                states[ob.id] = (ob.x, ob.y, getattr(ob, "angle", 0.0), 0.0, 0.0)
-        overlay = self._overlay()
-        obs.on_snapshot(
-            Snapshot(
-                self.time,
-                w.robot_pose(),
-                states,
-                self._last_obs,
-                self.applied,
-                w.all_contacts(),
-                tuple(w.open_contacts),
-                tuple(overlay),
-                self.outcome,
-            )
-        )
+        if obs is not None and (final or obs.wants(self.time)):
+            obs.on_snapshot(snapshot(self.world, self.scenario, self._last_obs, self.applied,
+                                     tuple(self._overlay()), self.outcome))  # fmt: skip
 
     def end(self, outcome: Outcome, reason: str) -> Outcome:
         """End the episode with ``outcome`` for ``reason`` (as :meth:`check` does)."""

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 from navsim.control import Observation
 from navsim.geometry import Pose
 from navsim.overlay import Primitive
 from navsim.robot import Applied
+from navsim.specs import ScenarioSpec
 from navsim.trajectory import ContactEvent, Outcome
 
 
@@ -37,3 +38,33 @@ class Observer(Protocol):
     def on_snapshot(self, snapshot: Snapshot) -> None:
         """Receive a snapshot."""
         ...
+
+
+def snapshot(
+    world: Any,
+    scenario: ScenarioSpec,
+    observation: Observation | None,
+    command: Applied | None,
+    overlay: tuple[Primitive, ...],
+    outcome: Outcome | None,
+) -> Snapshot:
+    """The :class:`Snapshot` of ``world`` (a :class:`navsim.world.World`) now.
+
+    Every obstacle with a position is in it: the moving ones where the world has them, the
+    others where ``scenario`` puts them.
+    """
+    states = {oid: (x, y, th, vx, vy) for oid, x, y, th, vx, vy in world.mover_states()}
+    for ob in scenario.obstacles:
+        if ob.id not in states and hasattr(ob, "x"):
+            states[ob.id] = (ob.x, ob.y, getattr(ob, "angle", 0.0), 0.0, 0.0)
+    return Snapshot(
+        world.time,
+        world.robot_pose(),
+        states,
+        observation,
+        command,
+        world.all_contacts(),
+        tuple(world.open_contacts),
+        overlay,
+        outcome,
+    )
