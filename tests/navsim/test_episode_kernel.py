@@ -157,6 +157,21 @@ SCENES = {
     "accel-limited": lambda: _scene(robot={"max_accel": 0.2, "max_yaw_accel": 3.0}),
     "noisy scan": lambda: _scene(sensor={"beams": 36, "max_range": 0.2, "noise_std": 0.002}),
     "discs, no scan": lambda: _scene(sensor=None, disc_detector={}),
+    "moving box": lambda: _scene(
+        obstacles=[
+            *MOVERS,
+            {
+                "type": "box",
+                "id": "mb",
+                "x": 0.25,
+                "y": 0.12,
+                "length": 0.04,
+                "width": 0.02,
+                "angle_deg": 30,
+                "motion": {"type": "constant", "velocity": [0.0, -0.01]},
+            },
+        ]
+    ),
     "crowd": lambda: "crowd",
     "paper-dynamic": lambda: "paper-dynamic",
 }
