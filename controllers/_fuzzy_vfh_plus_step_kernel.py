@@ -244,24 +244,32 @@ def _movers_block(target, goal_dist, gobs, budget, tables, circles, cfg, slack):
     )
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _point_clearance(ux, uy, obs, j, length):  # type: ignore[no-untyped-def]
+    """Obstacle ``j``'s distance to the segment of ``length`` along (ux, uy), less its radius.
+
+    Infinite when it is not ahead (its projection on the ray is not positive).
+    """
+    qx = obs[0, j]
+    qy = obs[1, j]
+    t = qx * ux + qy * uy
+    if not t > 0.0:
+        return math.inf
+    if t > length:
+        t = length
+    return math.hypot(qx - t * ux, qy - t * uy) - obs[2, j]
+
+
 @numba.njit(cache=True, nogil=True)
 def _segment_clearance(theta, obs, length, budget, static_only):  # type: ignore[no-untyped-def]
-    """``segment_clearance`` with each budget, over all obstacles or the static ones."""
+    """``_fuzzy_vfh_plus_rules.segment_clearance`` over every obstacle, less its budget."""
     ux = math.cos(theta)
     uy = math.sin(theta)
     best = math.inf
     for j in range(obs.shape[1]):
         if static_only and not (obs[3, j] == 0.0 and obs[4, j] == 0.0):
             continue
-        qx = obs[0, j]
-        qy = obs[1, j]
-        t = qx * ux + qy * uy
-        if not t > 0.0:
-            continue
-        if t > length:
-            t = length
-        d = math.hypot(qx - t * ux, qy - t * uy) - obs[2, j]
-        d -= budget[j]
+        d = _point_clearance(ux, uy, obs, j, length) - budget[j]
         if d < best:
             best = d
     return best
@@ -274,15 +282,7 @@ def _size_clearance(theta, obs, idx, length):  # type: ignore[no-untyped-def]
     uy = math.sin(theta)
     best = math.inf
     for i in range(idx.shape[0]):
-        j = idx[i]
-        qx = obs[0, j]
-        qy = obs[1, j]
-        t = qx * ux + qy * uy
-        if not t > 0.0:
-            continue
-        if t > length:
-            t = length
-        d = math.hypot(qx - t * ux, qy - t * uy) - obs[2, j]
+        d = _point_clearance(ux, uy, obs, idx[i], length)
         if d < best:
             best = d
     return best
