@@ -280,7 +280,7 @@ class World:
         self, period: Any, v: float, w: float, n: int, scan: bool, extra: tuple
     ) -> Any:
         """One compiled call of ``period`` (returning (shortest reading, result)); the result."""
-        log, c = self.log, self._compiled_world or self._compiled()
+        log, c = self.log, self._compiled_world or self.compiled()
         descriptor = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
         if log.python_post_solve_on and c.stepper.compiled_contacts:
             log.python_post_solve(False)  # the kernel adds the contact sums
@@ -299,10 +299,6 @@ class World:
 
     def compiled(self) -> CompiledWorld:
         """The compiled path's arrays (built on first use; pymunk 7's private binding only)."""
-        return self._compiled_world or self._compiled()
-
-    def _compiled(self) -> CompiledWorld:
-        """The compiled path's arrays (built on first use; pymunk 7's private binding only)."""
         if self._compiled_world is None:
             self._compiled_world = CompiledWorld(self.space, self.robot, self._driven,
                                                  self._next_pos, self._state_bodies, self._state,
@@ -320,7 +316,7 @@ class World:
         if self._state_steps != self.steps:
             state, g = self._state, self.geometry
             if pm.FAST:
-                self._compiled().read()
+                self.compiled().read()
                 if g.has_moving_polygons:
                     g.refresh_polygons(state)
             else:

@@ -199,14 +199,14 @@ class Recorder:
         if not n or not len(times):
             return pd.DataFrame([], columns=OBSTACLE_COLUMNS)
         values = np.asarray(states if isinstance(states, np.ndarray) else np.frombuffer(states))
-        values = values.reshape(-1, _STATE)
+        by_column = np.ascontiguousarray(values.reshape(-1, _STATE).T)  # one copy, not five
         # the ids' column in the dtype pandas infers for strings, repeated by position: one
         # conversion of n strings, not of every row's (half of the table's cost at 4 movers)
         ids = pd.Series(self.ids).array.take(np.tile(np.arange(n), len(times)))
         columns = {"t": np.repeat(np.asarray(times, dtype=float), n), "id": ids}
         for c, name in enumerate(OBSTACLE_COLUMNS[2:]):
-            columns[name] = values[:, c].copy()
-        return pd.DataFrame(columns)
+            columns[name] = by_column[c]
+        return pd.DataFrame(columns, copy=False)
 
 
 def min_ranges(scans: list[np.ndarray | None]) -> np.ndarray:

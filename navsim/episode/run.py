@@ -169,7 +169,7 @@ def _compiled_loop(
     if log.python_post_solve_on and c.stepper.compiled_contacts:
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
-    observe, isfinite, call = world.observe, math.isfinite, kernel
+    observe, plain, call = world.observe, _plain, kernel
     external = bool(world.movers) and any(m.external for m in world.movers)
     last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
     while True:
@@ -180,14 +180,7 @@ def _compiled_loop(
             ep.observed(obs, last_min)
             return _act_failed(ep, exc)
         dt = clock() - t0
-        if (  # _plain(cmd), spelled out: the hot loop's one check of the command
-            type(cmd) is Command
-            and type(v := cmd.v) is float
-            and type(w := cmd.w) is float
-            and isfinite(v)
-            and isfinite(w)
-            and type(cmd.diagnostics) is MappingProxyType
-        ):
+        if plain(cmd):
             if rec.rows >= rec.room:
                 rec.make_room()
             k = rec.rows
@@ -196,8 +189,8 @@ def _compiled_loop(
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
             steps = world.steps
             # the scan goes into the recorder's row k of scans (an empty ranges)
-            args = (n, steps, h, v, w, d, beams > 0, _NO_FLOATS, dt, last_min, e, rec.descriptor,
-                    k, True)  # fmt: skip
+            args = (n, steps, h, cmd.v, cmd.w, d, beams > 0, _NO_FLOATS, dt, last_min, e,
+                    rec.descriptor, k, True)  # fmt: skip
             shortest, code = call(*args)
             if call is kernel:  # from the second period on, without the dispatcher's checks
                 call = _entry_point(ep, args)
@@ -242,11 +235,24 @@ def _stepwise_period(
     return ep.outcome, ""
 
 
-def _entry_point(ep: Episode, args: tuple) -> Any:
-    """The episode's kernel called direct for arguments like ``args`` (``_kernel.entry_point``)."""
-    from navsim.episode._kernel import entry_point  # lazy: numba only when an episode runs
+_ENTRY: list[Any] = []  # the compiled loop's overload, once found (its argument types never vary)
 
-    return entry_point(ep.kernel(), args)
+
+def _entry_point(ep: Episode, args: tuple) -> Any:
+    """The episode's kernel called direct for arguments like ``args`` (``_kernel.entry_point``).
+
+    The compiled loop's arguments have the same types in every episode (ints, floats, a bool and
+    C arrays of fixed dtypes), so the overload is looked up once per process (typing its 14
+    arguments costs about 0.1 ms).
+    """
+    if not _ENTRY:
+        from navsim.episode._kernel import entry_point  # lazy: numba only when an episode runs
+
+        call = entry_point(ep.kernel(), args)
+        if call is ep.kernel():
+            return call  # no overload for these types (yet): not kept
+        _ENTRY.append(call)
+    return _ENTRY[0]
 
 
 def _apply(ep: Episode, cmd: Any, dt: float, step_vw: Any) -> Outcome | EpisodeResult | None:

@@ -361,7 +361,7 @@ def test_the_compiled_loop_calls_the_kernel_s_overload_direct():
     args = (5, 5, 0.01, 0.05, 0.0, d, True, _NO_FLOATS, 0.0, 0.1, ep.state_array(), rd, 0, True)
     assert _entry_point(ep, args) is not ep.kernel()
     other = (*args[:-2], 0.5, True)  # a float row index: no such overload, the dispatcher
-    assert _entry_point(ep, other) is ep.kernel()
+    assert K.entry_point(ep.kernel(), other) is ep.kernel()
 
 
 CROWD = Path(__file__).resolve().parents[2] / "benchmarks/suites/scenarios/crowd-circle-5.yaml"

@@ -161,6 +161,6 @@ def test_the_compiled_scan_equals_the_python_scan(sensor):
         for _ in range(5):
             twin.step_physics(v, w)
         a, b = compiled.observe(), twin.observe()
-        assert compiled._compiled().beams and a.pose == b.pose
+        assert compiled.compiled().beams and a.pose == b.pose
         assert np.array_equal(a.scan.ranges, b.scan.ranges)
         assert compiled.sensor.last_min == twin.sensor.last_min == a.scan.ranges.min()
