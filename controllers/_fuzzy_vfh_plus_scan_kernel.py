@@ -23,7 +23,7 @@ from controllers._fuzzy_vfh_plus_track_kernel import track_scan_kernel
 @numba.njit(cache=True, nogil=True)
 def scan_step_kernel(  # noqa: PLR0913
     r, x, y, th, prev, dt, target, goal_dist, D, half, committed, straight, blocked, spot, hit,
-    grid, w_prev, period, c, s, ox, oy, max_range, closed, gap, tol, r_max, gate, smoothing,
+    grid, wait, w_prev, period, c, s, ox, oy, max_range, closed, gap, tol, r_max, gate, smoothing,
     deadband, velocities, tables, circles, slow, slow_circles, factors, fis, cfg,
 ):  # type: ignore[no-untyped-def]  # fmt: skip
     """(the step's packed result, the new tracks) of one scan.
@@ -50,6 +50,6 @@ def scan_step_kernel(  # noqa: PLR0913
     out = step_kernel(
         pts, gobs, none, none, np.empty(0, np.int64), True, tables, circles, slow,
         slow_circles, factors, fis, cfg, target, goal_dist, D, half, committed, straight,
-        blocked, spot, hit, grid, w_prev, period,
+        blocked, spot, hit, grid, wait, w_prev, period,
     )  # fmt: skip
     return out, tracks

@@ -138,6 +138,7 @@ def steer(  # noqa: PLR0913
     hit_dist: float = math.nan,
     grid: float = 0.0,
     yields: Yields = (),
+    wait: bool = False,
 ) -> Decision:
     """The desired direction (see the module docstring).
 
@@ -169,10 +170,15 @@ def steer(  # noqa: PLR0913
             fails the guard at full speed (``yield_to_movers``): the first factor whose
             predicted path toward the goal passes is taken (mode 5, ``Decision.speed``), so
             the robot lets a crossing obstacle pass instead of swerving round it.
+        wait: steering at the goal has just had to stop and may wait (``wait_to_swerve``):
+            when neither full speed nor a slower one passes, the robot stands, turning to the
+            goal (mode 6, speed factor 0), while standing keeps the guard's margin (the
+            standing path of ``yields``, whose last factor is 0), so that a newly seen
+            obstacle's velocity is known before it decides to swerve round it.
     """
     phi, lo, hi, mode, danger, vacant, speed = _direction(
         cobs, gobs, tables, target, goal_dist, D, committed, straight, cfg, blocked, spot, hit_dist,
-        grid, yields,
+        grid, yields, wait,
     )  # fmt: skip
     budget = danger[2]
     if mode == 3 and cfg.guard or mode == 4 and spot:
@@ -225,6 +231,7 @@ def _direction(  # noqa: PLR0913
     hit_dist: float,
     grid: float,
     yields: Yields,
+    wait: bool,
 ) -> tuple:
     """(phi, lo, hi, mode, (dlo, dhi, budget, n in C), (vlo, vhi), speed factor): :func:`steer`."""
     n = _steps_to(goal_dist, cfg)
@@ -240,7 +247,7 @@ def _direction(  # noqa: PLR0913
         return phi, nan, nan, 3, danger, ([], []), 1.0
     leave = straight or not goal_dist >= hit_dist - cfg.leave_margin  # Bug2's leaving rule
     if cfg.go_straight and leave:
-        mode, factor = _goal_mode(target, goal_dist, gobs, budget, tables, cfg, slack, yields)
+        mode, factor = _goal_mode(target, goal_dist, gobs, budget, tables, cfg, slack, yields, wait)
         if mode >= 0:
             return target, nan, nan, mode, danger, ([], []), factor
     if not dlo:  # eq. (3): nothing in the way
@@ -296,15 +303,44 @@ def _goal_mode(  # noqa: PLR0913
     cfg: SteerConfig,
     slack: float,
     yields: Yields,
+    wait: bool = False,
 ) -> tuple[int, float]:
-    """(1, 1.0): steer at the goal; (5, factor): at the goal, slowed; (-1, 1.0): neither."""
+    """(1, 1.0): steer at the goal; (5, factor): slowed; (6, 0.0): waiting; (-1, 1.0): neither."""
     if goal_is_clear(target, goal_dist, gobs, budget, tables, cfg, slack):
         return 1, 1.0
     if yields and _movers_block(target, goal_dist, gobs, budget, tables, cfg, slack):
         for factor, slow in yields:  # does a slower speed let the movers pass?
             if goal_is_clear(target, goal_dist, gobs, budget, slow, cfg, slack, factor):
                 return 5, factor
+    if (
+        wait
+        and yields
+        and yields[-1][0] == 0.0
+        and _may_stand(target, gobs, budget, yields, cfg, slack)
+    ):
+        return 6, 0.0
     return -1, 1.0
+
+
+def _may_stand(
+    target: float,
+    gobs: np.ndarray,
+    budget: np.ndarray,
+    yields: Yields,
+    cfg: SteerConfig,
+    slack: float,
+) -> bool:
+    """Standing (turning to the goal on the spot) keeps the guard's margin by ``slack`` [m].
+
+    The standing path is the last of ``yields`` (speed factor 0), over its whole horizon;
+    without the guard standing always passes.
+    """
+    if not cfg.guard:
+        return True
+    stand = yields[-1][1]
+    n = stand.shape[2]
+    a, _ = bearing_scores(stand, target, cfg.step, n, gobs, budget, cfg.r_r, cfg.compiled)
+    return a >= slack
 
 
 def best_all_round(  # noqa: PLR0913

@@ -48,6 +48,8 @@ __all__ = [
     "unpack",
 ]
 
+#: ``steer``'s per-step arguments, see :func:`control_step`.
+State = tuple[float, float, float, float, float, bool, bool, bool, float, float, bool]
 EMPTY = np.empty(0)
 EMPTY_INDEX = np.empty(0, np.int64)
 
@@ -175,7 +177,7 @@ def control_step(  # noqa: PLR0913
     plan: StepPlan,
     cobs: np.ndarray,
     gobs: np.ndarray,
-    state: tuple[float, float, float, float, float, bool, bool, bool, float, float],
+    state: State,
     w_prev: float,
     period: float,
     compiled: bool = True,
@@ -191,14 +193,14 @@ def control_step(  # noqa: PLR0913
             the goal last step, the arc check stopped the robot last step, the held
             direction is turned to on the spot, the goal's distance where steering at it
             last stopped [m] (NaN: never), the heading modulo the guard's direction step
-            [rad]).
+            [rad], steering at the goal has just stopped and may wait (``wait_to_swerve``)).
         w_prev: the robot's yaw rate now [rad/s] (for the yaw-acceleration limit).
         period: the control period [s].
         compiled: through the numba kernel; False: through :func:`step_twin`.
     """
     if not compiled:
         return step_twin(plan, cobs, gobs, state, w_prev, period)
-    target, goal_dist, D, half, held, straight, blocked, spot, hit, grid = state
+    target, goal_dist, D, half, held, straight, blocked, spot, hit, grid, wait = state
     if plan.steer.points:
         clo, chi, inside = EMPTY, EMPTY, EMPTY_INDEX  # computed in the kernel
     else:
@@ -208,7 +210,7 @@ def control_step(  # noqa: PLR0913
     out = K.step_kernel(
         cobs, gobs, clo, chi, inside, plan.steer.points, plan.tables, plan.circles, plan.slow,
         plan.slow_circles, plan.factors, plan.fis_rows, plan.config, target, goal_dist, D,
-        half, held, straight, blocked, spot, hit, grid, w_prev, period,
+        half, held, straight, blocked, spot, hit, grid, wait, w_prev, period,
     )  # fmt: skip
     return unpack(out)
 
@@ -261,7 +263,7 @@ def scan_control_step(  # noqa: PLR0913
     pose: tuple[float, float, float],
     prev: np.ndarray,
     dt: float,
-    state: tuple[float, float, float, float, float, bool, bool, bool, float, float],
+    state: State,
     w_prev: float,
     period: float,
     compiled: bool = True,
@@ -313,16 +315,16 @@ def step_twin(
     plan: StepPlan,
     cobs: np.ndarray,
     gobs: np.ndarray,
-    state: tuple[float, float, float, float, float, bool, bool, bool, float, float],
+    state: State,
     w_prev: float,
     period: float,
 ) -> Step:
     """The readable twin of the kernel: :func:`control_step`'s steps, in Python."""
-    target, goal_dist, D, half, held, straight, blocked, spot, hit, grid = state
+    target, goal_dist, D, half, held, straight, blocked, spot, hit, grid, wait = state
     cfg = replace(plan.steer, half=half, compiled=False)
     dec = steer(
         cobs, gobs, plan.tables, target, goal_dist, D, held, straight, cfg, blocked, spot, hit,
-        grid, plan.yields,
+        grid, plan.yields, wait,
     )  # fmt: skip
     w_fis = plan.fis(dec.phi)
     w = limit_yaw(w_fis, w_prev, period, plan.limits)

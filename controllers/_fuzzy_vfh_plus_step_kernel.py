@@ -52,8 +52,8 @@ ARC_STEPS = 4
 @numba.njit(cache=True, nogil=True)
 def step_kernel(  # noqa: PLR0913
     cobs, gobs, clo, chi, inside, points, tables, circles, slow, slow_circles, factors, fis,
-    cfg, target, goal_dist, D, half, committed, straight, blocked, spot, hit, grid, w_prev,
-    period,
+    cfg, target, goal_dist, D, half, committed, straight, blocked, spot, hit, grid, wait,
+    w_prev, period,
 ):  # type: ignore[no-untyped-def]  # fmt: skip
     """The result of one control step, packed (see the slots above and the module docstring).
 
@@ -79,7 +79,7 @@ def step_kernel(  # noqa: PLR0913
     phi, lo, hi, mode, factor, vlo, vhi = _direction(
         cobs, gobs, inside, clo, chi, budget, dlo, dhi, tables, circles, slow, slow_circles,
         factors, cfg, target, goal_dist, n, committed, straight, blocked, spot, hit, grid,
-        pad, seed,
+        wait, pad, seed,
     )  # fmt: skip
     if mode == 3 and guard or mode == 4 and spot:
         first = True  # chosen all round for after a turn on the spot
@@ -111,8 +111,8 @@ def step_kernel(  # noqa: PLR0913
 @numba.njit(cache=True, nogil=True)
 def _direction(  # noqa: PLR0913
     cobs, gobs, inside, clo, chi, budget, dlo, dhi, tables, circles, slow, slow_circles,
-    factors, cfg, target, goal_dist, n, committed, straight, blocked, spot, hit, grid, pad,
-    seed,
+    factors, cfg, target, goal_dist, n, committed, straight, blocked, spot, hit, grid, wait,
+    pad, seed,
 ):  # type: ignore[no-untyped-def]  # fmt: skip
     """``_fuzzy_vfh_plus_steer._direction``: (phi, lo, hi, mode, factor, vacant lo, hi)."""
     nan = math.nan
@@ -129,7 +129,7 @@ def _direction(  # noqa: PLR0913
         return phi, nan, nan, 3, 1.0, none, none
     mode, factor = _goal_mode(
         gobs, budget, tables, circles, slow, slow_circles, factors, cfg, target, goal_dist,
-        straight, hit, slack, pad, seed,
+        straight, hit, slack, wait, pad, seed,
     )  # fmt: skip
     if mode >= 0:
         return target, nan, nan, mode, factor, none, none
@@ -150,9 +150,9 @@ def _direction(  # noqa: PLR0913
 @numba.njit(cache=True, nogil=True)
 def _goal_mode(  # noqa: PLR0913
     gobs, budget, tables, circles, slow, slow_circles, factors, cfg, target, goal_dist,
-    straight, hit, slack, pad, seed,
+    straight, hit, slack, wait, pad, seed,
 ):  # type: ignore[no-untyped-def]  # fmt: skip
-    """(1, 1.0): steer at the goal; (5, factor): at the goal, slowed; (-1, 1.0): neither."""
+    """(1, 1.0): steer at the goal; (5, factor): slowed; (6, 0.0): waiting; (-1, 1.0): neither."""
     leave = straight or not goal_dist >= hit - cfg[LEAVE_MARGIN]  # Bug2's leaving rule
     if cfg[GO_STRAIGHT] == 0.0 or not leave:
         return -1, 1.0
@@ -167,6 +167,13 @@ def _goal_mode(  # noqa: PLR0913
                 pad, seed,
             ):  # fmt: skip
                 return 5, factors[i]
+    last = factors.shape[0] - 1
+    if wait and last >= 0 and factors[last] == 0.0:  # _may_stand
+        if cfg[GUARD] == 0.0 or not _bearing_below(
+            slow, slow_circles, last, target, cfg[STEP], slow.shape[2], gobs, budget, cfg[R_R],
+            pad, seed, slack,
+        ):  # fmt: skip
+            return 6, 0.0
     return -1, 1.0
 
 

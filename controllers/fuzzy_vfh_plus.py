@@ -28,6 +28,8 @@ fixes (``docs/controllers.md`` has the ablation of each):
 * ``yield_to_movers``: when steering at the goal is safe from static obstacles but a
   moving one would cross the predicted path, slow down to ``yield_speed`` times the speed,
   or wait, whichever lets it pass first, instead of swerving round it;
+* ``wait_to_swerve``: stand up to ``swerve_wait`` (if safe) before swerving from the goal,
+  so that a newly seen obstacle's velocity is known first;
 * ``arc_check``: the arc the command drives during the control period must keep
   ``arc_margin``; if not, the speed is halved, then zero (turning on the spot);
 * ``sense_all_of_c``: C is capped at what the sensor sees whole.
@@ -113,6 +115,10 @@ class Params(PaperParams):
             then waiting (factor 0).
         yield_horizon: how far ahead a slower speed's path is predicted [s] (longer than
             ``guard_horizon``: a robot that waits cannot dodge what comes at it later).
+        wait_to_swerve: when steering at the goal has to stop, first stand (turning to it)
+            up to ``swerve_wait`` while that keeps the guard's margin (``yield_to_movers``'
+            standing path): a newly seen obstacle has no velocity for its first scans.
+        swerve_wait: the longest such wait [s].
         arc_check: check the clearance along the arc driven during the control period.
         arc_margin: clearance the arc must keep [m]; None: 0.02 r_r.
         control_period: [s]; None: the time between successive observations.
@@ -152,6 +158,8 @@ class Params(PaperParams):
     yield_to_movers: bool = True
     yield_speed: float = 0.5
     yield_horizon: float = 3.0
+    wait_to_swerve: bool = True
+    swerve_wait: float = 0.25
     arc_check: bool = True
     arc_margin: float | None = None
     control_period: float | None = None
@@ -174,7 +182,7 @@ class Params(PaperParams):
             value = getattr(self, name)
             if value is not None and not value > 0:
                 raise ValueError(f"{name} must be positive, got {value}")
-        for name in ("guard_margin", "arc_margin", "c_hysteresis_ratio"):
+        for name in ("guard_margin", "arc_margin", "c_hysteresis_ratio", "swerve_wait"):
             value = getattr(self, name)
             if value is not None and value < 0:
                 raise ValueError(f"{name} must be >= 0, got {value}")
@@ -196,7 +204,7 @@ class FuzzyVFHPlus:
 
     info = ControllerInfo(
         name="fuzzy-vfh+",
-        version="2",
+        version="3",
         reference="Fuzzy logic controller for mobile robot navigation to avoid dynamic and "
         "static obstacles, with a proximity guard, velocity prediction, hysteresis, yaw "
         "limits, goal-directed steering and an arc check (navsim)",
@@ -264,6 +272,7 @@ class FuzzyVFHPlus:
         self._straight = False  # the last step steered at the goal
         self._blocked = False  # the arc check stopped the robot last step
         self._hit = math.nan  # the goal's distance where steering at it last stopped [m]
+        self._waited = 0.0  # time stood since steering at the goal last went on [s]
         self._last = None
 
     # ------------------------------------------------------------------ perception
@@ -335,12 +344,14 @@ class FuzzyVFHPlus:
         if math.hypot(pose.x - self._held_at[0], pose.y - self._held_at[1]) > p.hold_distance:
             self._held = math.nan  # held long enough: choose again
         held = (self._held - pose.theta + math.pi) % (2 * math.pi) - math.pi
+        wait = p.wait_to_swerve and self._straight and self._waited < p.swerve_wait
         state = (
             target, goal_dist, D, half, held, self._straight, self._blocked, self._held_spot,
-            self._hit, pose.theta % self._grid_step,
+            self._hit, pose.theta % self._grid_step, wait,
         )  # fmt: skip
         st = self._control(obs, dt, state, period)
         self._remember(st, pose, goal_dist)
+        self._waited = self._waited + period if st.mode == 6 else 0.0
         self._last = (pose.x, pose.y, pose.theta, D, st)
         return Command(
             st.v,
@@ -360,7 +371,7 @@ class FuzzyVFHPlus:
 
     def _remember(self, st: Step, pose: Pose, goal_dist: float) -> None:
         """The hysteresis state for the next step: goal steering, C engaged, the held direction."""
-        straight = st.mode in (1, 5)
+        straight = st.mode in (1, 5, 6)
         if self._straight and not straight:
             self._hit = goal_dist  # steering at the goal stopped here
         elif straight:
@@ -370,7 +381,7 @@ class FuzzyVFHPlus:
         if st.mode in (2, 3):
             self._held, self._held_at = pose.theta + st.phi, (pose.x, pose.y)
             self._held_spot = st.turn_first
-        elif st.mode < 2 or st.mode == 5:
+        elif st.mode < 2 or st.mode >= 5:
             self._held = math.nan
         spot = st.turn_first and abs(st.phi) > self.params.turn_first
         self._blocked = st.scale == 0.0 and not spot

@@ -5,7 +5,7 @@
 ``steer``, the FIS, the yaw limits, ``arc_speed`` in Python), on hypothesis-generated scans
 and discs (static and moving), every per-step state (held direction, steering at the goal
 before, the arc check's stop, the turn on the spot, Bug2's hit distance, the grid offset,
-the previous yaw rate, the period), with every fix on and with each of the switches the step
+waiting before a swerve, the previous yaw rate, the period), with every fix on and with each of the switches the step
 reads off; and from the raw scan (tracker and step in one kernel call) against the tracker's
 twins and the step's. Also the compiled arc check against ``arc_speed``, the packed configuration's
 slots, and a static and a dynamic episode run both ways.
@@ -79,6 +79,7 @@ state = st.tuples(
     st.booleans(),  # spot
     st.one_of(st.just(math.nan), st.floats(0.0, 0.4)),  # hit distance
     st.floats(0.0, 2 * math.pi / 72, exclude_max=True),  # grid
+    st.booleans(),  # wait
     st.floats(-1.5, 1.5),  # w_prev
     st.sampled_from([0.05, 0.1]),  # period
 )
@@ -99,8 +100,8 @@ def _same(a: Step, b: Step) -> bool:
 
 
 def _both(ctrl, cobs, gobs, s, half):  # type: ignore[no-untyped-def]
-    target, goal_dist, D, held, straight, blocked, spot, hit, grid, w_prev, period = s
-    args = (target, goal_dist, D, half, held, straight, blocked, spot, hit, grid)
+    target, goal_dist, D, held, straight, blocked, spot, hit, grid, wait, w_prev, period = s
+    args = (target, goal_dist, D, half, held, straight, blocked, spot, hit, grid, wait)
     return [
         control_step(ctrl._plan, cobs, gobs, args, w_prev, period, compiled)
         for compiled in (True, False)
@@ -141,9 +142,40 @@ def test_a_disc_ahead_is_avoided_the_same_way_by_both():
     ctrl = PLANS["discs", 0]
     d = type("D", (), {"x": 0.06, "y": 0.0, "radius": 0.02, "vx": 0.0, "vy": 0.0})
     obs = disc_obstacles([d], (0.0, 0.0, 0.0), True)
-    got, want = _both(ctrl, obs, obs, (0.0, 0.3, 0.1275, math.nan, False, False, False, math.nan, 0.0, 0.0, 0.05), 0.0)  # fmt: skip
+    got, want = _both(ctrl, obs, obs, (0.0, 0.3, 0.1275, math.nan, False, False, False, math.nan, 0.0, False, 0.0, 0.05), 0.0)  # fmt: skip
     assert _same(got, want)
     assert got.mode != 1 and abs(got.phi) > 0.3  # not straight at the goal through the disc
+
+
+def _ahead(vx: float) -> np.ndarray:
+    """A 2 cm disc 7 cm ahead on the goal's line, moving at vx [m/s] (robot frame)."""
+    d = type("D", (), {"x": 0.07, "y": 0.0, "radius": 0.02, "vx": vx, "vy": 0.0})
+    return disc_obstacles([d], (0.0, 0.0, 0.0), True)
+
+
+@pytest.mark.parametrize("wait", [True, False])
+def test_a_newly_blocked_goal_is_waited_on_before_swerving(wait):
+    # Steering at the goal last step, a static disc now on its line: with the wait the robot
+    # stands (mode 6, speed 0) turning to the goal; without it, it swerves as before.
+    ctrl = PLANS["discs", 0]
+    obs = _ahead(0.0)
+    s = (0.0, 0.3, 0.1275, math.nan, True, False, False, math.nan, 0.0, wait, 0.0, 0.05)
+    got, want = _both(ctrl, obs, obs, s, 0.0)
+    assert _same(got, want)
+    if wait:
+        assert (got.mode, got.factor, got.v, got.phi) == (6, 0.0, 0.0, 0.0)
+    else:
+        assert got.mode not in (1, 5, 6) and abs(got.phi) > 0.3
+
+
+def test_no_wait_when_standing_would_be_hit():
+    # The disc comes at the robot at 5 cm/s: standing breaks the guard's margin within its
+    # horizon, so the robot does not wait (it gets out of the way).
+    ctrl = PLANS["discs", 0]
+    obs = _ahead(-0.05)
+    s = (0.0, 0.3, 0.1275, math.nan, True, False, False, math.nan, 0.0, True, 0.0, 0.05)
+    got, want = _both(ctrl, obs, obs, s, 0.0)
+    assert _same(got, want) and got.mode != 6
 
 
 @settings(max_examples=80, deadline=None)
@@ -195,8 +227,8 @@ track = st.tuples(coord, coord, speed, speed, st.floats(0.01, 0.03))
 def test_the_scan_kernel_equals_the_tracker_and_step_twins(r, prev, pose, dt, s, velocities):
     ctrl = PLANS["scan", 0]
     geom, half, _ = ray_geometry(_Scan(r), s[2])
-    target, goal_dist, D, held, straight, blocked, spot, hit, grid, w_prev, period = s
-    args = (target, goal_dist, D, half, held, straight, blocked, spot, hit, grid)
+    target, goal_dist, D, held, straight, blocked, spot, hit, grid, wait, w_prev, period = s
+    args = (target, goal_dist, D, half, held, straight, blocked, spot, hit, grid, wait)
     setup = scan_setup(
         ctrl._plan, geom, SENSOR.max_range, True, (0.0, 0.0, *ctrl._track_shape),
         ctrl._track_filt, velocities,
