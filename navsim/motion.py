@@ -105,11 +105,17 @@ class PatrolLaw(Law):
     kind = PATROL
 
     def __init__(self, speed: float, points: np.ndarray) -> None:
-        seg = np.hypot(*np.diff(points, axis=0).T)
-        cum = np.concatenate(([0.0], np.cumsum(seg)))
+        # the path's columns filled in place (np.diff, hypot, a cumulative sum from 0.0):
+        # four numpy calls instead of eight, one of the costs of building a world
+        path = np.empty((len(points), 4))
+        path[:, :2] = points
+        d = points[1:] - points[:-1]
+        seg, cum = path[:, 2], path[:, 3]
+        np.hypot(d[:, 0], d[:, 1], out=seg[:-1])
+        seg[-1] = cum[0] = 0.0
+        np.cumsum(seg[:-1], out=cum[1:])
         super().__init__(speed, float(cum[-1]))
-        self.points, self.seg, self.cum = points, seg, cum
-        self.path = np.column_stack((points, np.append(seg, 0.0), cum))
+        self.points, self.seg, self.cum, self.path = points, seg[:-1], cum, path
 
     def __call__(self, t: float) -> tuple[float, float]:
         """The position at time ``t`` [s]."""

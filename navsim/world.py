@@ -30,7 +30,7 @@ import pymunk
 
 from navsim import _pymunk as pm
 from navsim.contacts import ContactLog, OpenContact
-from navsim.control import Observation, frozen_instance
+from navsim.control import Observation, RangeScan, frozen_instance
 from navsim.geometry import TWO_PI, Pose, wrap_angle
 from navsim.motion import ExternalDriver
 from navsim.movers import ExternalMovers, Mover
@@ -42,6 +42,7 @@ from navsim.stepping import NO_FLOATS, CompiledWorld, kernel
 from navsim.trajectory import ContactEvent
 
 _STALE: tuple[int, np.ndarray, float] = (-1, NO_FLOATS, math.nan)  # no compiled scan to read
+_new, _setattr = object.__new__, object.__setattr__  # as navsim.control.frozen_instance
 
 
 class World:
@@ -332,18 +333,19 @@ class World:
         steps = self.steps
         if self._state_steps != steps:
             self.read_state()
+        sensor, scan, discs = self.sensor, None, None
+        if sensor is not None and self._scanned[0] == steps:  # measured at the end of advance()
+            _, ranges, shortest = self._scanned
+            self._scanned = _STALE
+            if self.detector is None:
+                if ranges.flags.writeable:
+                    ranges.setflags(write=False)
+                return self.observation(ranges, shortest)
+            scan = sensor.reading(ranges, shortest)
         x, y, a, vx, vy, w = self._robot_state.tolist()
-        # Pose(x, y, wrap_angle(a)) and Observation(...) below, built in one step each
         pose = frozen_instance(Pose, {"x": x, "y": y, "theta": (a + math.pi) % TWO_PI - math.pi})
-        scan = discs = None
-        sensor = self.sensor
-        if sensor is not None:
-            scanned = self._scanned
-            if scanned[0] == steps:  # measured at the end of advance()
-                scan = sensor.reading(scanned[1], scanned[2])
-                self._scanned = _STALE
-            else:
-                scan = sensor.scan(self.geometry, pose)
+        if sensor is not None and scan is None:
+            scan = sensor.scan(self.geometry, pose)
         if self.detector is not None:
             discs = self.detector.detect(self.geometry, pose, self.mover_velocities())
         return frozen_instance(Observation, {
@@ -351,6 +353,37 @@ class World:
             "w": w, "goal": self._goal, "goal_tolerance": self._tolerance, "scan": scan,
             "discs": discs,
         })  # fmt: skip
+
+    def observation(self, ranges: np.ndarray | None, shortest: float) -> Observation:
+        """The observation at the state read last, with a scan already measured there.
+
+        For a world without a disc detector: ``ranges`` [m] is the read-only scan at that
+        state, whose shortest reading is ``shortest`` [m] (None: a world without a range
+        sensor). :meth:`observe` returns it after a compiled scan, and the compiled episode
+        loop (:mod:`navsim.episode.run`) calls it direct, in place of observe's checks; the
+        objects are built as :func:`navsim.control.frozen_instance` builds them, in one step
+        each (Pose(x, y, wrap_angle(theta)), RangeSensor.reading's scan, Observation(...)).
+        """
+        x, y, a, vx, vy, w = self._robot_state.tolist()
+        pose = _new(Pose)
+        _setattr(pose, "__dict__", {"x": x, "y": y, "theta": (a + math.pi) % TWO_PI - math.pi})
+        scan = None
+        if ranges is not None:
+            sensor = self.sensor
+            sensor.last_min = shortest  # type: ignore[union-attr]
+            max_range, min_range, origin = sensor._fields  # type: ignore[union-attr]
+            scan = _new(RangeScan)
+            _setattr(scan, "__dict__", {
+                "angles": sensor.angles, "ranges": ranges, "max_range": max_range,  # type: ignore[union-attr]
+                "min_range": min_range, "origin": origin,
+            })  # fmt: skip
+        obs = _new(Observation)
+        _setattr(obs, "__dict__", {
+            "time": self.steps * self.h, "pose": pose, "v": vx * math.cos(a) + vy * math.sin(a),
+            "w": w, "goal": self._goal, "goal_tolerance": self._tolerance, "scan": scan,
+            "discs": None,
+        })  # fmt: skip
+        return obs
 
     def mover_velocities(self) -> dict[str, tuple[float, float]]:
         """Velocities [m/s] of the moving obstacles."""

@@ -34,6 +34,9 @@ PHYSICS_COLUMNS = ["t", "x", "y", "theta"]
 _WIDTH = len(ROW_COLUMNS) + 1  # and min_range
 _STATE = 5  # x, y, theta, vx, vy of an obstacle
 SCAN_BLOCK = 256  # the compiled loop's scans per block
+# The trajectory's columns without diagnostics, as a pandas Index built once: a DataFrame
+# given a list of names builds the Index itself, about 0.1 ms of a 60 s episode's 25 ms
+_TRAJECTORY_INDEX = pd.Index([*ROW_COLUMNS[:12], "min_range", ROW_COLUMNS[12]])
 
 
 class Recorder:
@@ -176,8 +179,10 @@ class Recorder:
             for i, d in self._diags:
                 for k, x in d.items():
                     table[i, col[k]] = float(x)
-        names = [*ROW_COLUMNS[:12], "min_range", ROW_COLUMNS[12], *(f"diag.{k}" for k in keys)]
-        return pd.DataFrame(table, columns=names)
+        if not keys:
+            return pd.DataFrame(table, columns=_TRAJECTORY_INDEX, copy=False)
+        names = [*_TRAJECTORY_INDEX, *(f"diag.{k}" for k in keys)]
+        return pd.DataFrame(table, columns=names, copy=False)
 
     def obstacle_table(self) -> pd.DataFrame:
         """Moving obstacles at control rate, long format (OBSTACLE_COLUMNS)."""

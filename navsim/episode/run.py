@@ -170,6 +170,10 @@ def _compiled_loop(
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
     observe, plain, call = world.observe, _plain, kernel
+    # after a compiled period, World.observation builds the observation from the scan the
+    # kernel wrote (world without a disc detector; with a range sensor, a compiled scan)
+    fast = world.detector is None and (beams > 0 or sensor is None)
+    observation = world.observation
     external = bool(world.movers) and any(m.external for m in world.movers)
     last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
     while True:
@@ -195,13 +199,16 @@ def _compiled_loop(
             if call is kernel:  # from the second period on, without the dispatcher's checks
                 call = _entry_point(ep, args)
             steps += n  # World._call_compiled's moves (no moving polygons here)
-            if beams:
-                world._scanned = (steps, rec.scans[k - rec.scan_base], shortest)
+            ranges = rec.scans[k - rec.scan_base] if beams else None
             world.steps = world._state_steps = steps
             world._t_next = steps * h
             rec.written(cmd.diagnostics)
             ended = termination_reason(code, lim, goal) if code else None
+            fresh = fast and ended is None
+            if beams and not fresh:
+                world._scanned = (steps, ranges, shortest)  # for observe()
         else:
+            fresh = False
             ended = _stepwise_period(ep, cmd, dt, obs, last_min)
             if isinstance(ended, EpisodeResult):
                 return ended
@@ -214,8 +221,11 @@ def _compiled_loop(
         if max_wall_time is not None and clock() - t_start > max_wall_time:
             ep.observed(obs, last_min)  # the last observation, as the step-wise loop has it
             return _too_long(ep, max_wall_time)
-        obs = observe()
-        last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
+        if fresh:  # observe()'s observation, built without its checks
+            obs, last_min = observation(ranges, shortest), shortest
+        else:
+            obs = observe()
+            last_min = _NAN if obs.scan is None else sensor.last_min  # type: ignore[union-attr]
 
 
 def _stepwise_period(

@@ -28,6 +28,7 @@ from navsim.episode.termination import Progress, start_progress, termination_cod
 from navsim.robot import Applied, limit_acceleration, saturate
 from navsim.specs import Goal, Limits, RobotSpec, Start
 from navsim.trajectory import Outcome
+from navsim.world import World
 from tests.navsim.core_helpers import Constant, scenario
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
@@ -413,3 +414,57 @@ def test_the_scan_blocks_are_replaced_not_refilled():
         rec.capacity, rec.scan_base + SCAN_BLOCK
     )
     assert rec.descriptor[-1] == rec.scan_base
+
+
+class Recording(Scripted):
+    """Scripted, keeping every observation it is given."""
+
+    def reset(self, *, robot: Any, seed: int) -> None:
+        """Count from 0; no observation yet."""
+        super().reset(robot=robot, seed=seed)
+        self.seen: list[Any] = []
+
+    def act(self, observation: Any) -> Command:
+        """Keep ``observation``, then Scripted's command."""
+        self.seen.append(observation)
+        return super().act(observation)
+
+
+def _fields(obs: Any) -> tuple:
+    """Every field of an observation, arrays as bytes (their equality is bitwise)."""
+    scan = obs.scan
+    scan_fields = None
+    if scan is not None:
+        scan_fields = (scan.angles.tobytes(), scan.ranges.tobytes(), scan.ranges.flags.writeable,
+                       scan.max_range, scan.min_range, scan.origin)  # fmt: skip
+    return (type(obs), obs.time, type(obs.pose), obs.pose, obs.v, obs.w, obs.goal,
+            obs.goal_tolerance, scan_fields, obs.discs)  # fmt: skip
+
+
+@pytest.mark.parametrize("scene", ["movers", "discs, no scan", "noisy scan", "paper-dynamic"])
+def test_the_compiled_loop_observes_as_the_python_world_does(scene, monkeypatch):
+    # the compiled loop builds its observations with World.observation; the reference is a
+    # world that never steps compiled (World.fast_step off: pymunk's Space.step, observe()'s
+    # own construction, the scan cast in Python): every field the controller sees must agree
+    runs = []
+    for compiled in (True, False):
+        monkeypatch.setattr(World, "fast_step", compiled)
+        ctrl = Recording()
+        _episode(SCENES[scene](), ctrl, compiled)
+        runs.append([_fields(o) for o in ctrl.seen])
+    assert len(runs[0]) > 20
+    assert runs[0] == runs[1]
+
+
+def test_world_observation_equals_observe_s_own_construction():
+    ep = Episode(_scene(), seed=0)
+    world = ep.world
+    world.advance(0.05, 0.3, 5)
+    steps, ranges, shortest = world._scanned  # the scan the kernel measured at the end
+    assert steps == world.steps == 5
+    ranges.setflags(write=False)  # as the recorder's scans are
+    direct = world.observation(ranges, shortest)
+    world._scanned = (-1, ranges, shortest)  # no compiled scan: observe() builds its own
+    own = world.observe()
+    assert _fields(own) == _fields(direct)
+    assert world.sensor.last_min == shortest == float(direct.scan.ranges.min())
