@@ -17,17 +17,22 @@ and no behaviour used here draws from it.
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Sequence
 
 import numpy as np
 from navground import core, sim
 
-from navsim.crowds._kernel import facing_kernel, world_velocity_kernel
+from navsim.crowds._kernel import prepare_kernel, world_velocity_kernel
 from navsim.crowds.route import Routes
 from navsim.crowds.scene import CrowdAgent
 
 _STILL = 1e-6  # [m/s] below this an agent faces its target rather than its velocity
 NO_MOVERS, NO_OTHERS = np.zeros(0), np.zeros((0, 4))  # no other moving obstacles
+# the pybind11 accessors the update calls for every agent, looked up once
+_SET_POSITION, _SET_ORIENTATION = sim.Agent.position.fset, sim.Agent.orientation.fset
+_SET_VELOCITY = sim.Agent.velocity.fset
+_LAST_CMD, _VELOCITY = sim.Agent.last_cmd.fget, core.Twist2.velocity.fget
 
 
 class CrowdDriver:
@@ -86,18 +91,28 @@ class CrowdDriver:
             self.world.add_obstacle(sim.Obstacle((x, y), r))
         for x1, y1, x2, y2 in segments:
             self.world.add_wall(core.LineSegment((x1, y1), (x2, y2)))
-        # the states handed to navground: one float32 buffer and a view per agent, kept
-        # (pybind11 copies a view's two floats at each property set)
-        self._state32 = np.zeros((len(agents), 4), dtype=np.float32)
+        # navground's inputs: one float32 row x, y, vx, vy per navground agent (the crowd,
+        # the robot if visible, the other movers) and a kept view of each half row (pybind11
+        # copies a float32 view's two floats at each property set, the cheapest argument)
+        seen = [self.robot] if self.robot is not None else []
+        self._everyone = self.agents + seen + self.movers
+        self._oriented = self._everyone[: len(agents) + len(seen)]
+        self._state32 = np.zeros((len(self._everyone), 4), dtype=np.float32)
         self._pos32 = list(self._state32[:, :2])
         self._vel32 = list(self._state32[:, 2:])
+        self._heading = np.zeros(len(agents))
+        self._give = np.zeros(len(agents), dtype=bool)
         self._tolerances = self.routes.tolerances.tolist()
 
     def _add_agent(self, agent: CrowdAgent) -> sim.Agent:
         m = agent.motion
         behavior = core.Behavior.make_type(m.behavior.NAVGROUND)
+        cls = type(behavior)
         for name, value in vars(m.behavior).items():  # the validated navground parameters
-            behavior.set(name, value)
+            if isinstance(getattr(cls, name, None), property):
+                setattr(behavior, name, value)  # its pybind11 property: ~0.3 us
+            else:
+                behavior.set(name, value)  # navground's registry, by name: ~8 us
         behavior.optimal_speed = m.speed
         behavior.horizon = m.horizon
         behavior.safety_margin = m.safety_margin
@@ -129,35 +144,42 @@ class CrowdDriver:
         Raises:
             ValueError: ``others`` has not one row per mover.
         """
-        pos, vel = states[:, :2], states[:, 2:4]
-        fresh = self.routes.changed  # targets never given yet (all, at first); replaced
-        targets = self.routes.targets(pos)
-        if self.compiled:
-            heading = facing_kernel(vel, targets - pos, _STILL)
-        else:
-            heading = facing(vel, targets - pos)
-        np.copyto(self._state32, states[:, :4])  # navground's floats, rounded as astype
-        views = zip(self.agents, self._pos32, self._vel32, heading.tolist(), strict=True)
-        for agent, p, v, a in views:
-            agent.position, agent.orientation, agent.velocity = p, a, v
-        for i in (fresh | self.routes.changed).nonzero()[0].tolist():
-            # a new waypoint: navground's target changes only then
-            self.agents[i].behavior.target = core.Target.Point(targets[i], self._tolerances[i])
-        if self.robot is not None:
-            x, y, a, vx, vy = robot[:5].tolist()
-            self.robot.pose = core.Pose2((x, y), a)
-            self.robot.velocity = (vx, vy)
         if len(others) != len(self.movers):
             raise ValueError(f"{len(others)} other movers' states for {len(self.movers)} movers")
-        for mover, (x, y, vx, vy) in zip(self.movers, others.tolist(), strict=True):
-            mover.position, mover.velocity = (x, y), (vx, vy)
+        n, buf = len(self.agents), self._state32
+        if self.compiled:  # the routes, headings and float32 rows of the crowd in one call
+            r = self.routes
+            args = (r.padded, r.counts, r.loop_flags, r.tolerances, r.index, r.current)
+            count = prepare_kernel(states, *args, r.changed, self._give, buf, self._heading, _STILL)
+            heading, targets = self._heading, r.current
+            give = self._give.nonzero()[0].tolist() if count else []
+        else:
+            pos, vel = states[:, :2], states[:, 2:4]
+            fresh = self.routes.changed  # targets never given yet (all, at first); replaced
+            targets = self.routes.targets(pos)
+            heading = facing(vel, targets - pos)
+            np.copyto(buf[:n], states[:, :4])  # navground's floats, rounded as astype
+            give = (fresh | self.routes.changed).nonzero()[0].tolist()
+        orientations = heading.tolist()
+        if self.robot is not None:
+            x, y, a, vx, vy = robot[:5].tolist()
+            buf[n] = x, y, vx, vy
+            orientations.append(a)
+        if self.movers:
+            buf[len(self._oriented) :] = others[:, :4]
+        # three pybind11 calls per navground agent, each called straight from map (the
+        # properties' setters: no Python loop, no attribute lookup)
+        deque(map(_SET_POSITION, self._everyone, self._pos32), maxlen=0)
+        deque(map(_SET_ORIENTATION, self._oriented, orientations), maxlen=0)
+        deque(map(_SET_VELOCITY, self._everyone, self._vel32), maxlen=0)
+        for i in give:  # a new waypoint: navground's target changes only then
+            self.agents[i].behavior.target = core.Target.Point(targets[i], self._tolerances[i])
         self.world.update_dry(self.period)
-        # navground.sim's agents command in their own frame (Frame.relative), always
-        rel = np.concatenate([a.last_cmd.velocity for a in self.agents]).astype(float)
-        rel = rel.reshape(-1, 2)
+        # navground.sim's agents command in their own frame (Frame.relative), always; float32
+        rel = np.concatenate(list(map(_VELOCITY, map(_LAST_CMD, self.agents)))).reshape(-1, 2)
         if self.compiled:
             return world_velocity_kernel(rel, heading, self.top_speeds)
-        return clamp_speed(to_world(rel, heading), self.top_speeds)
+        return clamp_speed(to_world(rel.astype(float), heading), self.top_speeds)
 
 
 def facing(velocity: np.ndarray, to_target: np.ndarray) -> np.ndarray:

@@ -37,6 +37,12 @@ class Routes:
         self.index = np.zeros(len(self.points), dtype=int)
         self.current = np.array([p[0] for p in self.points], dtype=float).reshape(-1, 2)
         self.changed = np.ones(len(self.points), dtype=bool)  # every target is new at first
+        # the same routes as arrays, for navsim.crowds._kernel.prepare_kernel
+        self.counts = np.array([len(p) for p in self.points], dtype=np.intp)
+        self.padded = np.zeros((len(self.points), max(self.counts, default=1), 2))
+        for i, p in enumerate(self.points):
+            self.padded[i, : len(p)] = p
+        self.loop_flags = np.array(self.loops, dtype=bool)
 
     def targets(self, positions: np.ndarray) -> np.ndarray:
         """Advance every agent that reached its waypoint; the current targets (n, 2) [m].
