@@ -64,6 +64,7 @@ def best_all_round_kernel(  # noqa: PLR0913
     grid: float,
     prefer: float,
     slack: float,
+    turn_cost: float,
 ) -> float:
     """The bearing [rad] ``best_all_round`` returns (the twin's arguments, unpacked)."""
     m_all = table.shape[0]
@@ -90,7 +91,7 @@ def best_all_round_kernel(  # noqa: PLR0913
     for m in range(m_all):
         if scores[m] >= low:
             th = bearings[m]
-            dd = abs((th - prefer + math.pi) % TWO_PI - math.pi)
+            dd = abs((th - prefer + math.pi) % TWO_PI - math.pi) + turn_cost * abs(th)
             if dd < best_d:
                 best = th
                 best_d = dd

@@ -62,6 +62,8 @@ class SteerConfig:
         leave_margin: how much closer to the goal [m] than where steering at it last stopped
             the robot must be to steer at it again (Bug2's leaving rule).
         compiled: the guard's clearances through the numba kernel (False: the twin).
+        turn_cost: what a direction chosen all round pays per radian of turn from the
+            heading, on top of its angle from the target [-] (0: the target's alone).
         points: ``cobs`` are scan points (radius 0): the compiled step computes C's danger
             itself (:func:`~controllers._fuzzy_vfh_plus_kernel.c_points`).
     """
@@ -86,6 +88,7 @@ class SteerConfig:
     leave_margin: float
     compiled: bool = True
     points: bool = False
+    turn_cost: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -97,7 +100,8 @@ class Decision:
     hi: float
     mode: int  # 0: at the goal, nothing in the way; 1: at the goal, path clear; 2: an
     #            interval; 3: no interval passes, the best guard direction; 4: the
-    #            direction held from before; 5: at the goal, slowed to ``speed``
+    #            direction held from before; 5: at the goal, slowed to ``speed``;
+    #            6: at the goal, waiting (speed 0) before a swerve
     n_danger: int  # merged danger intervals in C
     engaged: bool  # something meets C (the hysteresis state)
     turn_first: bool  # phi is safe only after turning on the spot
@@ -223,18 +227,26 @@ def choose(
 
 
 def best_direction(
-    scores: list[float], bearings: list[float], prefer: float, slack: float = 0.0
+    scores: list[float],
+    bearings: list[float],
+    prefer: float,
+    slack: float = 0.0,
+    turn_cost: float = 0.0,
 ) -> float:
     """The safe bearing nearest ``prefer`` [rad]; none safe: the best score's.
 
     Safe means a score >= ``slack`` [m]. Without a safe one, near-ties (0.5 mm) of the best
-    score go to the bearing nearest ``prefer``.
+    score go to the bearing nearest ``prefer``. Nearest: the least angle from ``prefer``
+    plus ``turn_cost`` times the angle from bearing 0 (the heading), so that of two ways
+    nearly as far from the target the one needing less turn wins.
 
     >>> b = [-math.pi, -math.pi / 2, 0.0, math.pi / 2]
     >>> best_direction([-1.0, 0.0, 0.01, 0.0102], b, 0.0)
     0.0
     >>> best_direction([-1.0, -0.5, -0.01, -0.0102], b, 1.5)  # a near-tie: nearest 1.5
     1.5707963267948966
+    >>> best_direction([1.0, -1.0, 1.0, -1.0], b, 2.0), best_direction([1.0, -1.0, 1.0, -1.0], b, 2.0, 0.0, 0.5)
+    (-3.141592653589793, 0.0)
     """
     top = max(scores)
     low = slack if top >= slack else top - 5e-4
@@ -242,7 +254,7 @@ def best_direction(
     for m in range(len(scores)):
         if scores[m] >= low:
             th = bearings[m]
-            d = abs((th - prefer + math.pi) % (2.0 * math.pi) - math.pi)
+            d = abs((th - prefer + math.pi) % (2.0 * math.pi) - math.pi) + turn_cost * abs(th)
             if d < best_d:
                 best, best_d = th, d
     return best

@@ -366,4 +366,4 @@ def best_all_round(  # noqa: PLR0913
         bearing_scores(tables, b, cfg.step, n, gobs, budget, cfg.r_r, cfg.compiled)[1]
         for b in bearings
     ]
-    return best_direction(every, bearings, target, cfg.goal_slack)
+    return best_direction(every, bearings, target, cfg.goal_slack, cfg.turn_cost)

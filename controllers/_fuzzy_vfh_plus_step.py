@@ -150,7 +150,7 @@ def config_array(cfg: SteerConfig, limits: Limits, fis: SingletonFIS) -> np.ndar
         K.RATE: limits.yaw_rate_limit, K.LIMIT_ACCEL: limits.limit_yaw_accel,
         K.ACCEL: limits.yaw_accel_limit, K.ARC_CHECK: limits.arc_check,
         K.ARC_MARGIN: limits.arc_margin, K.CLIP: fis.clip, K.FIS_LO: min(fis.centres),
-        K.FIS_HI: max(fis.centres),
+        K.FIS_HI: max(fis.centres), K.TURN_COST: cfg.turn_cost,
     }  # fmt: skip
     if sorted(slots) != list(range(K.N_CONFIG)):
         raise AssertionError("config_array: a slot of the kernel is not filled")

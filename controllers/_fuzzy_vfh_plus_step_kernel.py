@@ -40,7 +40,8 @@ from controllers._fuzzy_vfh_plus_kernel import (
 R_R, NEED, MARGIN, TIE, BY_TARGET, GUARD, GO_STRAIGHT, RAY_TO_GOAL, KEEP, AIM_MARGIN = range(10)
 SAMPLES, STEP, N_STEPS, SPEED, TURN_FIRST, GOAL_SLACK, LEAVE_MARGIN = range(10, 17)
 LIMIT_RATE, RATE, LIMIT_ACCEL, ACCEL, ARC_CHECK, ARC_MARGIN, CLIP, FIS_LO, FIS_HI = range(17, 26)
-N_CONFIG = 26
+TURN_COST = 26
+N_CONFIG = 27
 # Slots of the result: the Decision's scalars, the fuzzy output, the command, the arc's factor,
 # how many merged danger and vacant intervals follow (danger lo, hi, then vacant lo, hi).
 PHI, LO, HI, MODE, N_DANGER, FIRST, FACTOR, W_FIS, W, V, SCALE, N_MERGED, N_VACANT = range(13)
@@ -124,7 +125,7 @@ def _direction(  # noqa: PLR0913
     if guard and blocked:
         phi = best_all_round_kernel(
             tables[1], circles[1], cfg[STEP], n, gobs, budget, cfg[R_R], grid, target,
-            cfg[GOAL_SLACK],
+            cfg[GOAL_SLACK], cfg[TURN_COST],
         )  # fmt: skip
         return phi, nan, nan, 3, 1.0, none, none
     mode, factor = _goal_mode(
@@ -346,7 +347,7 @@ def _interval_mode(
     if guard:  # nothing passes: the direction the guard likes best, all round
         phi = best_all_round_kernel(
             tables[1], circles[1], cfg[STEP], n, gobs, budget, cfg[R_R], grid, target,
-            cfg[GOAL_SLACK],
+            cfg[GOAL_SLACK], cfg[TURN_COST],
         )  # fmt: skip
         return phi, math.nan, math.nan, 3, 1.0, vlo, vhi
     k = 0

@@ -30,6 +30,7 @@ fixes (``docs/controllers.md`` has the ablation of each):
   or wait, whichever lets it pass first, instead of swerving round it;
 * ``wait_to_swerve``: stand up to ``swerve_wait`` (if safe) before swerving from the goal,
   so that a newly seen obstacle's velocity is known first;
+* ``prefer_heading``: a direction chosen all round pays ``turn_cost`` per radian of turn;
 * ``arc_check``: the arc the command drives during the control period must keep
   ``arc_margin``; if not, the speed is halved, then zero (turning on the spot);
 * ``sense_all_of_c``: C is capped at what the sensor sees whole.
@@ -119,6 +120,10 @@ class Params(PaperParams):
             up to ``swerve_wait`` while that keeps the guard's margin (``yield_to_movers``'
             standing path): a newly seen obstacle has no velocity for its first scans.
         swerve_wait: the longest such wait [s].
+        prefer_heading: the direction chosen all round (after a stop, or with no interval)
+            is the safe one of least angle from the target plus ``turn_cost`` times its
+            turn from the heading (off: the target's angle alone, which can turn back).
+        turn_cost: [-] (per radian of turn, against radians from the target).
         arc_check: check the clearance along the arc driven during the control period.
         arc_margin: clearance the arc must keep [m]; None: 0.02 r_r.
         control_period: [s]; None: the time between successive observations.
@@ -160,6 +165,8 @@ class Params(PaperParams):
     yield_horizon: float = 3.0
     wait_to_swerve: bool = True
     swerve_wait: float = 0.25
+    prefer_heading: bool = True
+    turn_cost: float = 0.5
     arc_check: bool = True
     arc_margin: float | None = None
     control_period: float | None = None
@@ -182,7 +189,13 @@ class Params(PaperParams):
             value = getattr(self, name)
             if value is not None and not value > 0:
                 raise ValueError(f"{name} must be positive, got {value}")
-        for name in ("guard_margin", "arc_margin", "c_hysteresis_ratio", "swerve_wait"):
+        for name in (
+            "guard_margin",
+            "arc_margin",
+            "c_hysteresis_ratio",
+            "swerve_wait",
+            "turn_cost",
+        ):
             value = getattr(self, name)
             if value is not None and value < 0:
                 raise ValueError(f"{name} must be >= 0, got {value}")
@@ -258,7 +271,7 @@ class FuzzyVFHPlus:
             p.selection == "target", p.guard, p.go_straight, p.ray_to_goal, p.keep_interval,
             p.aim_margin if p.aim_goal_side else math.nan, p.guard_samples, self._step,
             self._n_steps, self._speed, p.turn_first, p.goal_slack, p.leave_margin, p.compiled,
-            p.perception == "scan",
+            p.perception == "scan", p.turn_cost if p.prefer_heading else 0.0,
         )  # fmt: skip
         self._plan = make_plan(cfg, self._limits, self._fis, tables, yields)
         self._tables = tables

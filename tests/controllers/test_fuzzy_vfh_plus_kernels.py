@@ -148,24 +148,27 @@ class _Scan:
     prefer=st.floats(-math.pi, math.pi),
     n=st.integers(0, TABLES.shape[2]),
     slack=st.sampled_from([0.0, 0.001]),
+    turn_cost=st.sampled_from([0.0, 0.5]),
 )
-def test_best_all_round_kernel_equals_the_twin_bit_for_bit(items, grid, prefer, n, slack):
+def test_best_all_round_kernel_equals_the_twin_bit_for_bit(
+    items, grid, prefer, n, slack, turn_cost
+):
     obs = np.array(items, dtype=float).T.reshape(5, len(items)).copy()
     budget = guard.budgets(obs, R_R, 0.1 * R_R)
     got = kernel.best_all_round_kernel(
-        TABLES[1], CIRCLES[1], 0.05, n, obs, budget, R_R, grid, prefer, slack
+        TABLES[1], CIRCLES[1], 0.05, n, obs, budget, R_R, grid, prefer, slack, turn_cost
     )
-    cfg = _cfg(slack)
+    cfg = _cfg(slack, turn_cost)
     want = best_all_round(TABLES, n, obs, budget, prefer, grid, cfg)
     assert np.float64(got).tobytes() == np.float64(want).tobytes()
 
 
-def _cfg(slack: float):  # type: ignore[no-untyped-def]
+def _cfg(slack: float, turn_cost: float = 0.0):  # type: ignore[no-untyped-def]
     from controllers._fuzzy_vfh_plus_steer import SteerConfig
 
     return SteerConfig(
         R_R, R_R, 0.1 * R_R, 0.0, 0, False, True, True, True, True, 0.2, 37, 0.05, 30, 0.05,
-        0.1, slack, 0.01, compiled=False,
+        0.1, slack, 0.01, compiled=False, turn_cost=turn_cost,
     )  # fmt: skip
 
 

@@ -51,6 +51,7 @@ VARIANTS = (
     {"aim_goal_side": False},
     {"arc_check": False},
     {"yield_to_movers": False},
+    {"prefer_heading": False},
     {"limit_yaw_rate": False, "limit_yaw_accel": False},
     {"selection": "orientation", "tie_break": "left"},
 )
