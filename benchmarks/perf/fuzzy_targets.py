@@ -52,7 +52,8 @@ PERCEPTIONS = ("discs", "scan")
 #: Each fix of fuzzy-vfh+ (a switch of its Params); an ablation row flips one alone.
 FIXES = (
     "guard velocities c_hysteresis keep_interval limit_yaw_rate limit_yaw_accel go_straight "
-    "ray_to_goal aim_goal_side arc_check yield_to_movers sense_all_of_c"
+    "ray_to_goal aim_goal_side arc_check yield_to_movers wait_to_swerve prefer_heading "
+    "sense_all_of_c"
 ).split()
 TARGETS = {"contact": 0.02, "success": 0.95, "heading_change": 3.0, "act_scan_us": 30.0}
 

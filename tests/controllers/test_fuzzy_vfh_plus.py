@@ -20,7 +20,7 @@ from navsim.registry import controller_params, make_controller
 PLUS = "controllers.fuzzy_vfh_plus:FuzzyVFHPlus"
 FIXES = (
     "guard velocities c_hysteresis keep_interval limit_yaw_rate limit_yaw_accel go_straight "
-    "ray_to_goal aim_goal_side arc_check yield_to_movers"
+    "ray_to_goal aim_goal_side arc_check yield_to_movers wait_to_swerve prefer_heading"
 ).split()
 
 

@@ -21,6 +21,7 @@ from controllers import _fuzzy_vfh_plus_guard as guard
 from controllers import _fuzzy_vfh_plus_kernel as kernel
 from controllers._fuzzy_vfh_common import ray_geometry
 from controllers._fuzzy_vfh_intervals import merge_sorted
+from controllers._fuzzy_vfh_plus_rules import best_direction
 from controllers._fuzzy_vfh_plus_steer import best_all_round, circle_danger, runs_below
 from controllers._fuzzy_vfh_plus_track import scan_obstacles
 from controllers.fuzzy_vfh_plus import FuzzyVFHPlus, Params
@@ -161,6 +162,17 @@ def test_best_all_round_kernel_equals_the_twin_bit_for_bit(
     cfg = _cfg(slack, turn_cost)
     want = best_all_round(TABLES, n, obs, budget, prefer, grid, cfg)
     assert np.float64(got).tobytes() == np.float64(want).tobytes()
+
+
+def test_the_all_round_choice_pays_for_its_turn():
+    # Two safe ways, 2.0 rad and 1.14 rad from a target 2 rad to the left: the target's
+    # angle alone takes the way back (bearing -pi); with a turn cost of 0.5 per radian the
+    # way straight on costs 2.0 against 1.14 + 0.5 pi, and wins.
+    b = [-math.pi, -math.pi / 2, 0.0, math.pi / 2]
+    scores = [1.0, -1.0, 1.0, -1.0]
+    assert best_direction(scores, b, 2.0) == -math.pi
+    assert best_direction(scores, b, 2.0, 0.0, 0.5) == 0.0
+    assert best_direction(scores, b, 2.0, 0.0, 0.2) == -math.pi  # 1.14 + 0.2 pi < 2.0
 
 
 def _cfg(slack: float, turn_cost: float = 0.0):  # type: ignore[no-untyped-def]
