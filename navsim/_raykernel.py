@@ -3,7 +3,8 @@
 Its twin, the readable reference, is :func:`navsim.sensors.cast_rays_numpy`: the same steps
 as small functions of the same names (here with a leading underscore), so the two read side
 by side. Static shapes are culled through the grid of :mod:`navsim.scangrid` (built once),
-so a scan's cost does not grow with the world. Both give bitwise-equal distances (``tests/navsim/test_ray_twin.py`` checks it with
+so a scan's cost does not grow with the world. A sparse scan computes a ray's direction only
+when a circle first tests it (the twin computes them all first: the same values). Both give bitwise-equal distances (``tests/navsim/test_ray_twin.py`` checks it with
 ``np.array_equal`` on random scenes): no fastmath, and every transcendental call here
 (``math.cos``, ``sin``, ``asin``, ``atan2``, ``hypot``) lowers to the C library's, which the
 twin calls too (``math`` per element, ``np.hypot`` for the hypotenuse, as Python's own
@@ -19,6 +20,12 @@ import numba
 import numpy as np
 
 _EPS_ANGLE = 1e-9  # [rad] widening of each circle's angular window (never drops a hit)
+_BLOCK = 8  # rays whose directions a lazy scan computes together, when a circle tests one
+# A lazy scan costs a flag check per circle window, an eager one a cos and a sin per ray: a
+# scan is lazy when it has fewer than one candidate circle per _LAZY rays (a choice; measured
+# when it was made, in one process: lazy takes 0.64-0.77 of the eager time on 72 beams among
+# 20 discs, and 1.3 times it on BARN's 720 beams among 237 cylinders, where the rule picks eager)
+_LAZY = 4
 _TWO_PI = 2.0 * math.pi
 
 
@@ -59,26 +66,49 @@ def cast_kernel(  # noqa: PLR0913
     Returns the shortest of them (``max_range`` without rays).
     """
     n = rel.shape[0]
-    dx, dy = _ray_directions(heading, rel)
     for k in range(n):
         out[k] = max_range
     i0, i1, j0, j1 = _cell_range(box, index, ox, oy, max_range)
     every = (i1 - i0 + 1) * (j1 - j0 + 1) >= index[_NX] * index[_NY]
+    cells = (i0, i1, j0, j1, every)
+    # the rays' directions, as the twin's ray_directions computes them: all of them first, or
+    # (a sparse scan) each block of them when a circle first tests one of its rays; each
+    # case compiled on its own (one body with a run-time switch is slower in both)
+    if _LAZY * _candidates(index, cells, circles.shape[1]) < n:
+        return _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments,
+                      index, seen, out, cells, True)  # fmt: skip
+    return _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, index,
+                  seen, out, cells, False)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, index, seen, out, cells, lazy):  # type: ignore[no-untyped-def]  # noqa: PLR0913  # fmt: skip
+    """The sweep over the shapes the grid's ``cells`` (i0, i1, j0, j1, every) may hold."""
+    n = rel.shape[0]
+    i0, i1, j0, j1, every = cells
     nc = circles.shape[1]
+    dx, dy = np.empty(n), np.empty(n)
+    known = np.zeros(n // _BLOCK + 1 if lazy else 0, np.bool_)  # a flag per block
+    if not lazy:
+        for k in range(n):
+            a = heading + rel[k]
+            dx[k] = math.cos(a)
+            dy[k] = math.sin(a)
+    rays = (heading, rel, dx, dy, known, lazy)
     stamp = seen[seen.shape[0] - 1] + 1
     seen[seen.shape[0] - 1] = stamp
     if every:
         for j in range(nc):
-            _circle(j, ox, oy, heading, max_range, a0, step, mode, circles, dx, dy, out)
+            _circle(j, ox, oy, max_range, a0, step, mode, circles, rays, out)
         for s in range(segments.shape[1]):
-            _segment(s, ox, oy, max_range, segments, dx, dy, out)
+            _segment(s, ox, oy, max_range, segments, rays, out)
     else:
         first, count = index[_M_CIRCLES], index[_N_MCIRCLES]
         for p in range(first, first + count):
-            _circle(index[p], ox, oy, heading, max_range, a0, step, mode, circles, dx, dy, out)
+            _circle(index[p], ox, oy, max_range, a0, step, mode, circles, rays, out)
         first, count = index[_M_SEGMENTS], index[_N_MSEGMENTS]
         for p in range(first, first + count):
-            _segment(index[p], ox, oy, max_range, segments, dx, dy, out)
+            _segment(index[p], ox, oy, max_range, segments, rays, out)
         nx = index[_NX]
         for cj in range(j0, j1 + 1):
             for ci in range(i0, i1 + 1):
@@ -87,12 +117,12 @@ def cast_kernel(  # noqa: PLR0913
                     j = index[index[_C_ITEMS] + p]
                     if seen[j] != stamp:
                         seen[j] = stamp
-                        _circle(j, ox, oy, heading, max_range, a0, step, mode, circles, dx, dy, out)
+                        _circle(j, ox, oy, max_range, a0, step, mode, circles, rays, out)
                 for p in range(index[index[_S_START] + c], index[index[_S_START] + c + 1]):
                     s = index[index[_S_ITEMS] + p]
                     if seen[nc + s] != stamp:
                         seen[nc + s] = stamp
-                        _segment(s, ox, oy, max_range, segments, dx, dy, out)
+                        _segment(s, ox, oy, max_range, segments, rays, out)
     shortest = max_range
     for k in range(n):
         if out[k] < shortest:
@@ -114,8 +144,26 @@ def _cell_range(box, index, ox, oy, reach):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _circle(j, ox, oy, heading, max_range, a0, step, mode, circles, dx, dy, out):  # type: ignore[no-untyped-def]
-    """Every ray (or the rays in the circle's angular window) against circle ``j``."""
+def _candidates(index, cells, nc):  # type: ignore[no-untyped-def]
+    """How many circles the scan will look at (a circle in several cells counts in each)."""
+    i0, i1, j0, j1, every = cells
+    if every:
+        return nc
+    total = index[_N_MCIRCLES]
+    for cj in range(j0, j1 + 1):
+        for ci in range(i0, i1 + 1):
+            c = cj * index[_NX] + ci
+            total += index[index[_C_START] + c + 1] - index[index[_C_START] + c]
+    return total
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _circle(j, ox, oy, max_range, a0, step, mode, circles, rays, out):  # type: ignore[no-untyped-def]
+    """Every ray (or the rays in the circle's angular window) against circle ``j``.
+
+    ``rays``: the scan's heading [rad], the rays' angles to it [rad], their directions' x and
+    y, a flag per block of directions known, and whether they are computed lazily.
+    """
     n = out.shape[0]
     fx = ox - circles[0, j]
     fy = oy - circles[1, j]
@@ -124,16 +172,16 @@ def _circle(j, ox, oy, heading, max_range, a0, step, mode, circles, dx, dy, out)
     if not _circle_in_reach(dist, r, max_range):
         return
     if mode == 0:
-        _circle_hits(0, n - 1, False, fx, fy, r, dx, dy, max_range, out)
+        _circle_hits(0, n - 1, False, fx, fy, r, rays, max_range, out)
         return
-    half, bearing = _circle_extent(fx, fy, r, dist, heading, a0)
+    half, bearing = _circle_extent(fx, fy, r, dist, rays[0], a0)
     for shift in range(2 if mode == 2 else 1):
         lo, hi = _window(bearing - shift * _TWO_PI, half, step, mode, n)
-        _circle_hits(lo, hi, mode == 1, fx, fy, r, dx, dy, max_range, out)
+        _circle_hits(lo, hi, mode == 1, fx, fy, r, rays, max_range, out)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _segment(s, ox, oy, max_range, segments, dx, dy, out):  # type: ignore[no-untyped-def]
+def _segment(s, ox, oy, max_range, segments, rays, out):  # type: ignore[no-untyped-def]
     """Every ray against segment ``s``."""
     ax = segments[0, s]
     ay = segments[1, s]
@@ -141,19 +189,40 @@ def _segment(s, ox, oy, max_range, segments, dx, dy, out):  # type: ignore[no-un
     ey = segments[3, s] - ay
     if _segment_in_reach(ax, ay, ex, ey, ox, oy, max_range):
         nx, ny, one_sided = segments[4, s], segments[5, s], segments[6, s] != 0.0
-        _segment_hits(ax - ox, ay - oy, ex, ey, nx, ny, one_sided, dx, dy, out)
+        if rays[5]:
+            _all_directions(rays)
+        _segment_hits(ax - ox, ay - oy, ex, ey, nx, ny, one_sided, rays[2], rays[3], out)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _ray_directions(heading, rel):  # type: ignore[no-untyped-def]
-    n = rel.shape[0]
-    dx = np.empty(n)
-    dy = np.empty(n)
-    for k in range(n):
-        a = heading + rel[k]
-        dx[k] = math.cos(a)
-        dy[k] = math.sin(a)
-    return dx, dy
+def _block(b, rays):  # type: ignore[no-untyped-def]
+    """The twin's ray_directions for the rays of block ``b`` (once)."""
+    heading, rel, dx, dy, known, _ = rays
+    if not known[b]:
+        for k in range(b * _BLOCK, min(b * _BLOCK + _BLOCK, rel.shape[0])):
+            a = heading + rel[k]
+            dx[k] = math.cos(a)
+            dy[k] = math.sin(a)
+        known[b] = True
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _directions(lo, hi, wrap, rays):  # type: ignore[no-untyped-def]
+    """The directions of rays lo..hi (modulo n if ``wrap``), by blocks not yet known."""
+    n = rays[1].shape[0]
+    kk = lo
+    while kk <= hi:
+        k = kk % n if wrap else kk
+        b = k // _BLOCK
+        _block(b, rays)
+        kk += b * _BLOCK + _BLOCK - k  # the next block's first ray
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _all_directions(rays):  # type: ignore[no-untyped-def]
+    """The directions of every ray (an eager scan; a segment tests them all)."""
+    for b in range(rays[4].shape[0]):
+        _block(b, rays)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -184,7 +253,15 @@ def _window(bearing, half, step, mode, n):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _circle_hits(lo, hi, wrap, fx, fy, r, dx, dy, max_range, out):  # type: ignore[no-untyped-def]
+def _circle_hits(lo, hi, wrap, fx, fy, r, rays, max_range, out):  # type: ignore[no-untyped-def]
+    """Rays lo..hi (modulo n if ``wrap``) against the circle at -(fx, fy) of radius ``r``.
+
+    A lazy scan computes the rays' directions here, by blocks of :data:`_BLOCK`, the first
+    time a circle tests one of them.
+    """
+    if rays[5]:
+        _directions(lo, hi, wrap, rays)
+    dx, dy = rays[2], rays[3]
     n = out.shape[0]
     c = fx * fx + fy * fy - r * r
     for kk in range(lo, hi + 1):

@@ -275,6 +275,8 @@ class World:
 
     def _run_compiled(self, v: float, w: float, n: int, scan: bool) -> None:
         """``n`` compiled steps, then the state at their end (and its scan if ``scan``)."""
+        if self._compiled_world is None:  # (a world without movers builds it only here)
+            self.compiled()
         self._call_compiled(self._period_pair, v, w, n, scan, ())
 
     def _call_compiled(

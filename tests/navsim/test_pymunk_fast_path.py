@@ -110,6 +110,23 @@ def test_advance_equals_python_steps(periods):
         assert compiled.all_contacts(), "the scene is meant to have contacts"
 
 
+def test_a_static_world_advances_compiled_from_its_first_period():
+    # a world without moving obstacles builds its compiled arrays on first use, which may be
+    # advance() itself (it once failed there, with no compiled period pair yet)
+    from core_helpers import scenario
+
+    from navsim.world import World
+
+    statics = [{"type": "disc", "id": "d", "x": 0.1, "y": 0.0, "radius": 0.02}]
+    spec = scenario(obstacles=statics, limits={"max_time": 5.0, "stuck_time": None})
+    compiled, public = World.build(spec), World.build(spec)
+    public.fast_step = False
+    compiled.advance(0.05, 0.5, 5)
+    public.advance(0.05, 0.5, 5)
+    assert _snapshot(compiled) == _snapshot(public)
+    assert compiled._compiled_world is not None  # the steps after the first were compiled
+
+
 def test_read_state_equals_the_public_properties():
     world = _world()
     world.advance(0.05, 1.0, 23)

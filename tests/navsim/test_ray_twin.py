@@ -110,6 +110,30 @@ def test_random_scenes(profile: str, data: st.DataObject) -> None:
     assert_twins_equal(geom, SENSORS[profile], pose_near(data, scale))
 
 
+@settings(max_examples=40, deadline=None)
+@given(
+    profile=st.sampled_from(sorted(SENSORS)),
+    count=st.sampled_from([3, 30, 250]),
+    walls=st.booleans(),
+    data=st.data(),
+)
+def test_sparse_and_dense_scenes(
+    profile: str, count: int, walls: bool, data: st.DataObject
+) -> None:
+    # the kernel computes the rays' directions lazily when it looks at fewer than one circle
+    # per 4 rays, else all first (navsim._raykernel._LAZY): 3, 30 and 250 circles in reach
+    # put the 72 and the 720 rays on both sides of the rule; walls make a lazy scan compute
+    # every direction at the first one in reach
+    scale = SCALE[profile]
+    rng = np.random.default_rng(data.draw(st.integers(0, 2**32 - 1)))
+    xy = rng.uniform(-scale, scale, (count, 2))
+    radii = rng.uniform(0.005, 0.05, count) * scale
+    shapes: list[tuple] = [("circle", x, y, r) for (x, y), r in zip(xy, radii, strict=True)]
+    if walls:
+        shapes += [("wall", -scale, -0.5 * scale, scale, -0.4 * scale)]
+    assert_twins_equal(geometry(shapes), SENSORS[profile], pose_near(data, 0.5 * scale))
+
+
 @settings(max_examples=20, deadline=None)
 @given(profile=st.sampled_from(sorted(SENSORS)), data=st.data())
 def test_no_obstacles_reads_max_range_everywhere(profile: str, data: st.DataObject) -> None:
