@@ -158,7 +158,7 @@ class Params(PaperParams):
     yaw_accel_limit: float = 8.0
     go_straight: bool = True
     aim_goal_side: bool = True
-    aim_margin: float = 0.2
+    aim_margin: float = 0.1
     ray_to_goal: bool = True
     yield_to_movers: bool = True
     yield_speed: float = 0.5
