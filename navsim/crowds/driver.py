@@ -16,6 +16,7 @@ and no behaviour used here draws from it.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from collections.abc import Sequence
@@ -108,11 +109,12 @@ class CrowdDriver:
         m = agent.motion
         behavior = core.Behavior.make_type(m.behavior.NAVGROUND)
         cls = type(behavior)
-        for name, value in vars(m.behavior).items():  # the validated navground parameters
-            if isinstance(getattr(cls, name, None), property):
-                setattr(behavior, name, value)  # its pybind11 property: ~0.3 us
-            else:
-                behavior.set(name, value)  # navground's registry, by name: ~8 us
+        for f in dataclasses.fields(m.behavior):  # the validated navground parameters
+            value = getattr(m.behavior, f.name)
+            if isinstance(getattr(cls, f.name, None), property):
+                setattr(behavior, f.name, value)  # its pybind11 property: ~0.3 us
+            elif value != f.default:  # a new behaviour holds it (tests/crowds/test_specs.py)
+                behavior.set(f.name, value)  # navground's registry, by name: ~8 us
         behavior.optimal_speed = m.speed
         behavior.horizon = m.horizon
         behavior.safety_margin = m.safety_margin
