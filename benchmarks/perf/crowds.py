@@ -15,7 +15,8 @@ said in its section. Then the table of ratios, and the driver's own cost per upd
 it).
 
 Usage: ``python -m benchmarks.perf.crowds [--rounds 5] [--periods 0.1,0.2,0.25]
-[--controllers go-to-goal,vfh,dwa] [--smoke]``.
+[--controllers go-to-goal,vfh,dwa] [--max-neighbors N] [--smoke]`` (``--max-neighbors``:
+every ORCA agent's ``max_neighbors`` instead of the file's, e.g. navground's default 1000).
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ from navsim.episode import Episode  # noqa: E402
 from navsim.registry import make_controller  # noqa: E402
 from navsim.scenario import load_scenario  # noqa: E402
 from navsim.specs import DiscObstacle, Patrol, ScenarioSpec  # noqa: E402
-from navsim.specs.crowd import AgentMotion  # noqa: E402
+from navsim.specs.crowd import AgentMotion, Orca  # noqa: E402
 
 SCENARIO = Path(__file__).parents[1] / "suites" / "scenarios" / "crowd-circle-20.yaml"
 CONTROLLERS = ("go-to-goal", "vfh", "dwa")
@@ -81,6 +82,24 @@ def with_period(spec: ScenarioSpec, period: float) -> ScenarioSpec:
     )
     limits = dataclasses.replace(lim, physics_substeps=substeps)
     return dataclasses.replace(spec, obstacles=obstacles, limits=limits)
+
+
+def with_max_neighbors(spec: ScenarioSpec, count: int) -> ScenarioSpec:
+    """``spec`` with every ORCA agent's ``max_neighbors`` set to ``count``."""
+    obstacles = tuple(
+        dataclasses.replace(
+            ob,
+            motion=dataclasses.replace(
+                ob.motion, behavior=dataclasses.replace(ob.motion.behavior, max_neighbors=count)
+            ),
+        )
+        if isinstance(ob, DiscObstacle)
+        and isinstance(ob.motion, AgentMotion)
+        and isinstance(ob.motion.behavior, Orca)
+        else ob
+        for ob in spec.obstacles
+    )
+    return dataclasses.replace(spec, obstacles=obstacles)
 
 
 def _multiple(period: float, h: float) -> bool:
@@ -132,6 +151,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--periods", default=None, help="agents' periods [s], comma-separated")
     parser.add_argument("--controllers", default=None, help="comma-separated controllers")
+    parser.add_argument(
+        "--max-neighbors", type=int, default=None, help="ORCA's max_neighbors (default: the file's)"
+    )
     parser.add_argument("--smoke", action="store_true", help="one short round (tests)")
     args = parser.parse_args(argv)
     print_header("navsim crowds: 20 ORCA agents vs the same agents on motion laws", ["navground"])
@@ -145,8 +167,12 @@ def main(argv: list[str] | None = None) -> int:
     seconds = 2.0 if args.smoke else SECONDS
     table: dict[tuple[str, float], tuple[float, float, float]] = {}
     file_spec = load_scenario(SCENARIO)
+    if args.max_neighbors is not None:
+        file_spec = with_max_neighbors(file_spec, args.max_neighbors)
+    orca = file_spec.obstacles[0].motion.behavior
     with one_core() as pinned:
         print(f"{SCENARIO.name}, {rounds} rounds, episodes of {seconds:g} s simulated, {pinned}")
+        print(f"agents' behaviour: {orca}")
         for spec in (file_spec, on_laws(file_spec)):  # warm-up: imports, numba, navground
             episode(spec, controllers[0], 1.0)
         for period in periods:
