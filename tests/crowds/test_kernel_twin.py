@@ -77,25 +77,33 @@ def test_world_velocity_kernel_is_rotation_then_clamp_bitwise(seed):
 
 
 def test_the_driver_gives_the_same_floats_compiled_and_on_its_twins():
+    """Looping routes (targets move), a visible robot and a mover walking through the crowd."""
     pytest.importorskip("navground.sim")
     from navsim.crowds.scene import CrowdAgent
     from navsim.specs.crowd import AgentMotion
 
     starts = [(-2.0, 0.1), (2.0, -0.1), (0.1, -2.0), (-0.1, 2.0)]
     agents = [
-        CrowdAgent(f"a{i}", x, y, 0.3, AgentMotion(goal=(-x, -y)))
+        CrowdAgent(f"a{i}", x, y, 0.3, AgentMotion(waypoints=((-x, -y), (x, y)), loop=True))
         for i, (x, y) in enumerate(starts)
     ]
     out = []
     for compiled in (True, False):
         d = driver.CrowdDriver(
-            agents, np.zeros((0, 3)), np.zeros((0, 4)), 0.3, 0, compiled=compiled
+            agents, np.zeros((0, 3)), np.zeros((0, 4)), 0.3, 0, np.array([0.4]), compiled
         )
         s = np.array([[x, y, 0.0, 0.0] for x, y in starts])
-        robot, vs = np.array([0.0, -5.0, 1.5, 0.0, 0.0]), []
-        for k in range(40):
-            s[:, 2:] = d.update(0.1 * k, s, robot)
+        robot, mover, vs = (
+            np.array([0.0, -3.0, 1.5, 0.0, 0.3]),
+            np.array([[3.0, 1.0, -0.4, 0.0]]),
+            [],
+        )
+        for k in range(120):
+            s[:, 2:] = d.update(0.1 * k, s, robot, mover)
             s[:, :2] += 0.1 * s[:, 2:]
+            robot[:2] += 0.1 * robot[3:]
+            mover[:, :2] += 0.1 * mover[:, 2:]
             vs.append(s.copy())
         out.append(np.array(vs))
+        assert d.routes.index.any()  # the targets moved on
     assert out[0].tobytes() == out[1].tobytes()
