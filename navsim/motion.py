@@ -16,6 +16,7 @@ External movers (:class:`navsim.specs.obstacles.ExternalMotion`) follow a
 
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Callable, Sequence
 from typing import Protocol
@@ -116,20 +117,21 @@ class PatrolLaw(Law):
         np.cumsum(seg[:-1], out=cum[1:])
         super().__init__(speed, float(cum[-1]))
         self.points, self.seg, self.cum, self.path = points, seg[:-1], cum, path
+        self._rows = path.tolist()  # (x, y, segment length, arc length) as floats, for calls
+        self._arcs = cum.tolist()
 
     def __call__(self, t: float) -> tuple[float, float]:
         """The position at time ``t`` [s]."""
         speed, total = self.params[:2]
-        p, seg, cum = self.points, self.seg, self.cum
+        rows = self._rows
         s = (speed * t) % total
-        i = min(int(np.searchsorted(cum, s, side="right")) - 1, len(seg) - 1)
-        while seg[i] == 0.0 and i > 0:
+        # the segment that holds s: np.searchsorted(cum, s, side="right") - 1, on floats
+        i = min(bisect.bisect_right(self._arcs, s) - 1, len(rows) - 2)
+        while rows[i][2] == 0.0 and i > 0:
             i -= 1
-        f = (s - cum[i]) / seg[i] if seg[i] > 0 else 0.0
-        return (
-            float(p[i, 0] + f * (p[i + 1, 0] - p[i, 0])),
-            float(p[i, 1] + f * (p[i + 1, 1] - p[i, 1])),
-        )
+        (x0, y0, seg, arc), (x1, y1, _, _) = rows[i], rows[i + 1]
+        f = (s - arc) / seg if seg > 0 else 0.0
+        return float(x0 + f * (x1 - x0)), float(y0 + f * (y1 - y0))
 
 
 class StillLaw(Law):

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from array import array
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -205,13 +206,37 @@ class Recorder:
             return pd.DataFrame([], columns=OBSTACLE_COLUMNS)
         values = np.asarray(states if isinstance(states, np.ndarray) else np.frombuffer(states))
         by_column = np.ascontiguousarray(values.reshape(-1, _STATE).T)  # one copy, not five
-        # the ids' column in the dtype pandas infers for strings, repeated by position: one
-        # conversion of n strings, not of every row's (half of the table's cost at 4 movers)
-        ids = pd.Series(self.ids).array.take(np.tile(np.arange(n), len(times)))
+        ids = _id_column(tuple(self.ids), len(times))
         columns = {"t": np.repeat(np.asarray(times, dtype=float), n), "id": ids}
         for c, name in enumerate(OBSTACLE_COLUMNS[2:]):
             columns[name] = by_column[c]
         return pd.DataFrame(columns, copy=False)
+
+
+_ID_COLUMNS: dict[tuple[str, ...], Any] = {}  # ids -> their column for the most records yet
+_ID_COLUMNS_KEPT = 64  # distinct id lists remembered (the oldest is dropped)
+
+
+def _id_column(ids: tuple[str, ...], records: int) -> Any:
+    """The long table's ``id`` column: ``ids`` repeated ``records`` times, in pandas' str dtype.
+
+    Built once per id list (for twice the records asked, at least 256) and sliced after that:
+    a slice of the pyarrow-backed array shares its buffers, which nothing writes (pandas copies
+    on write). Building it is half a table's cost at 4 movers; the suites run the same
+    obstacles in every episode.
+
+    >>> _id_column(("a", "b"), 2).tolist()
+    ['a', 'b', 'a', 'b']
+    """
+    need = len(ids) * records
+    column = _ID_COLUMNS.get(ids)
+    if column is None or len(column) < need:
+        if len(_ID_COLUMNS) >= _ID_COLUMNS_KEPT:
+            _ID_COLUMNS.pop(next(iter(_ID_COLUMNS)))
+        times = max(2 * records, 256)
+        column = pd.Series(list(ids)).array.take(np.tile(np.arange(len(ids)), times))
+        _ID_COLUMNS[ids] = column
+    return column[:need]
 
 
 def min_ranges(scans: list[np.ndarray | None]) -> np.ndarray:
