@@ -29,7 +29,6 @@ _T = TypeVar("_T")
 
 NO_DIAGNOSTICS: Mapping[str, float] = MappingProxyType({})  # read-only: shared by commands
 _new = object.__new__
-_setattr = object.__setattr__
 
 
 def frozen_instance(cls: type[_T], values: dict[str, Any]) -> _T:
@@ -44,7 +43,7 @@ def frozen_instance(cls: type[_T], values: dict[str, Any]) -> _T:
     True
     """
     obj = _new(cls)
-    _setattr(obj, "__dict__", values)
+    obj.__dict__.update(values)  # (cheaper than object.__setattr__(obj, "__dict__", values))
     return obj
 
 
@@ -145,7 +144,8 @@ class Command:
             diagnostics = MappingProxyType(diagnostics.copy()) if diagnostics else NO_DIAGNOSTICS
         elif diagnostics is not NO_DIAGNOSTICS and isinstance(diagnostics, Mapping):
             diagnostics = MappingProxyType(dict(diagnostics))
-        _setattr(self, "__dict__", {"v": v, "w": w, "diagnostics": diagnostics})
+        fields = self.__dict__  # stored into: cheaper than setting __dict__ or each attribute
+        fields["v"], fields["w"], fields["diagnostics"] = v, w, diagnostics
 
     def __reduce__(self) -> tuple[Any, ...]:
         """Pickle and copy through the constructor (a mapping proxy cannot be pickled)."""

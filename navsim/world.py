@@ -42,7 +42,7 @@ from navsim.stepping import NO_FLOATS, CompiledWorld, kernel
 from navsim.trajectory import ContactEvent
 
 _STALE: tuple[int, np.ndarray, float] = (-1, NO_FLOATS, math.nan)  # no compiled scan to read
-_new, _setattr = object.__new__, object.__setattr__  # as navsim.control.frozen_instance
+_new = object.__new__  # as navsim.control.frozen_instance
 
 
 class World:
@@ -368,19 +368,19 @@ class World:
         """
         x, y, a, vx, vy, w = self._robot_state.tolist()
         pose = _new(Pose)
-        _setattr(pose, "__dict__", {"x": x, "y": y, "theta": (a + math.pi) % TWO_PI - math.pi})
+        pose.__dict__.update({"x": x, "y": y, "theta": (a + math.pi) % TWO_PI - math.pi})
         scan = None
         if ranges is not None:
             sensor = self.sensor
             sensor.last_min = shortest  # type: ignore[union-attr]
             max_range, min_range, origin = sensor._fields  # type: ignore[union-attr]
             scan = _new(RangeScan)
-            _setattr(scan, "__dict__", {
+            scan.__dict__.update({
                 "angles": sensor.angles, "ranges": ranges, "max_range": max_range,  # type: ignore[union-attr]
                 "min_range": min_range, "origin": origin,
             })  # fmt: skip
         obs = _new(Observation)
-        _setattr(obs, "__dict__", {
+        obs.__dict__.update({
             "time": self.steps * self.h, "pose": pose, "v": vx * math.cos(a) + vy * math.sin(a),
             "w": w, "goal": self._goal, "goal_tolerance": self._tolerance, "scan": scan,
             "discs": None,
