@@ -169,7 +169,8 @@ def _compiled_loop(
     if log.python_post_solve_on and c.stepper.compiled_contacts:
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
-    observe, plain, call = world.observe, _plain, kernel
+    observe, call, scan = world.observe, kernel, beams > 0
+    isfinite, proxy = math.isfinite, MappingProxyType
     # after a compiled period, World.observation builds the observation from the scan the
     # kernel wrote (world without a disc detector; with a range sensor, a compiled scan)
     fast = world.detector is None and (beams > 0 or sensor is None)
@@ -184,19 +185,22 @@ def _compiled_loop(
             ep.observed(obs, last_min)
             return _act_failed(ep, exc)
         dt = clock() - t0
-        if plain(cmd):
-            if rec.rows >= rec.room:
-                rec.make_room()
+        # _plain(cmd), spelled out (a call less per period)
+        if (type(cmd) is Command and type(v := cmd.v) is float and type(w := cmd.w) is float
+                and isfinite(v) and isfinite(w) and type(cmd.diagnostics) is proxy):  # fmt: skip
             k = rec.rows
+            if k >= rec.room:
+                rec.make_room()
             if external:
                 world.update_movers()  # at a period start, as step_vw's call asks it
             d = c.descriptor if log.arbiters is c.arbiters else c.period_descriptor(log)
             steps = world.steps
             # the scan goes into the recorder's row k of scans (an empty ranges)
-            args = (n, steps, h, cmd.v, cmd.w, d, beams > 0, _NO_FLOATS, dt, last_min, e,
-                    rec.descriptor, k, True)  # fmt: skip
-            shortest, code = call(*args)
+            shortest, code = call(n, steps, h, v, w, d, scan, _NO_FLOATS, dt, last_min, e,
+                                  rec.descriptor, k, True)  # fmt: skip
             if call is kernel:  # from the second period on, without the dispatcher's checks
+                args = (n, steps, h, v, w, d, scan, _NO_FLOATS, dt, last_min, e,
+                        rec.descriptor, k, True)  # fmt: skip
                 call = _entry_point(ep, args)
             steps += n  # World._call_compiled's moves (no moving polygons here)
             ranges = rec.scans[k - rec.scan_base] if beams else None
