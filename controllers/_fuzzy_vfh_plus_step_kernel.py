@@ -5,9 +5,9 @@
 danger, the guard, steering at the goal, yielding to movers, the held direction, the vacant
 intervals and the size test, the choice all round, the turn on the spot), the fuzzy
 controller (``controllers.fuzzy.SingletonFIS``), the yaw limits and the arc check
-(``_fuzzy_vfh_plus_guard.arc_speed``, compiled in ``_fuzzy_vfh_plus_kernel``). The helpers here carry the names of the twin's
-functions with a leading underscore and do the same operations in the same order (no
-fastmath; ``math`` lowering to the C library's, as the twins' ``math`` and ``np.hypot``).
+(``_fuzzy_vfh_plus_guard.arc_speed``, compiled in ``_fuzzy_vfh_plus_kernel``). The helpers
+carry the twin's names with a leading underscore and do the same operations in the same
+order (no fastmath; ``math`` lowers to the C library's, as the twins' ``math``, ``np.hypot``).
 Bitwise equality: ``tests/controllers/test_fuzzy_vfh_plus_step.py``. The guard's scores
 come from :mod:`controllers._fuzzy_vfh_plus_kernel`, the interval rules from
 :mod:`controllers._fuzzy_vfh_kernel` (fuzzy-vfh's, the same rules). ``cache=True``.

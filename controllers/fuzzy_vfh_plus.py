@@ -3,37 +3,17 @@
 Reference: "Fuzzy logic controller for mobile robot navigation to avoid dynamic and static
 obstacles" (the structure kept: circle C of eq. 2, danger and vacant intervals of eqs. 4-8,
 the seven-rule SISO fuzzy controller of Table 1 and eq. 9, the wheel speeds of eqs. 10-11
-applied by the robot model). The shared pieces come from ``controllers/_fuzzy_vfh_*``; the
-fixes (``docs/controllers.md`` has the ablation of each):
-
-* ``guard``: a 360 deg proximity guard: every sensed obstacle, also beside and behind the
-  robot, marks the front directions that would bring the robot within ``guard_margin`` of it
-  within ``guard_horizon`` (``_fuzzy_vfh_plus_guard.guard_scores``); a direction safe only
-  after turning on the spot (heading error above ``turn_first``) is turned to on the spot;
-* ``velocities``: the guard predicts moving obstacles at their velocities (the disc
-  detector's; in scan perception estimated from successive scans by fitting circles to the
-  runs of hits and tracking their centres, ``_fuzzy_vfh_plus_track``);
-* ``c_hysteresis``: once something meets C, C grows by ``c_hysteresis_ratio`` until nothing
-  meets the larger circle (what counts as inside C);
-* ``keep_interval``: a chosen direction is held while it stays outside C's danger and safe
-  for the guard, for at most ``hold_distance`` of travel, and steering at the goal starts
-  with ``goal_slack`` more clearance than it needs to go on (hysteresis on the choice);
-* ``limit_yaw_rate`` / ``limit_yaw_accel``: |w| <= ``yaw_rate_limit`` and
-  |w - w_prev| <= ``yaw_accel_limit`` * dt after the fuzzy controller;
-* ``go_straight``: steer straight at the goal whenever its straight path is clear; after
-  that had to stop, only ``leave_margin`` closer to the goal (Bug2's leaving rule);
-* ``aim_goal_side``: aim ``aim_margin`` inside the chosen interval's border nearest the
-  target instead of at its middle;
-* ``ray_to_goal``: the size test's ray stops at the goal;
-* ``yield_to_movers``: when steering at the goal is safe from static obstacles but a
-  moving one would cross the predicted path, slow down to ``yield_speed`` times the speed,
-  or wait, whichever lets it pass first, instead of swerving round it;
-* ``wait_to_swerve``: stand up to ``swerve_wait`` (if safe) before swerving from the goal,
-  so that a newly seen obstacle's velocity is known first;
-* ``prefer_heading``: a direction chosen all round pays ``turn_cost`` per radian of turn;
-* ``arc_check``: the arc the command drives during the control period must keep
-  ``arc_margin``; if not, the speed is halved, then zero (turning on the spot);
-* ``sense_all_of_c``: C is capped at what the sensor sees whole.
+applied by the robot model). The shared pieces come from ``controllers/_fuzzy_vfh_*``. The
+fixes, each a switch of :class:`Params` (which says what each does; ``docs/controllers.md``
+has the ablation of each): ``guard`` (a 360 deg proximity guard over predicted paths),
+``velocities`` (obstacles predicted at their velocities, estimated from successive scans in
+scan perception), ``c_hysteresis``, ``keep_interval`` (hysteresis on C and on the choice),
+``limit_yaw_rate`` / ``limit_yaw_accel``, ``go_straight`` (steer at the goal when its path
+is clear; Bug2's leaving rule), ``aim_goal_side``, ``ray_to_goal``, ``yield_to_movers``
+(slow down or wait for a crossing obstacle), ``wait_to_swerve`` (stand before swerving from
+the goal, so a newly seen obstacle's velocity is known first), ``prefer_heading`` (the
+choice all round pays for its turn), ``arc_check`` (the arc driven during the period keeps
+a margin) and ``sense_all_of_c``.
 """
 
 from __future__ import annotations
