@@ -5,6 +5,8 @@
 bytecodes (``PyThreadState_SetAsyncExc``), so a pure-Python hang is interrupted in any thread.
 Code stuck inside C for ``grace`` more seconds ends the process when it is a worker process
 (the parent then records a failed row); in the main process that case cannot be interrupted.
+Time spent compiling numba code (:mod:`navsim._jit`'s clock: navsim's and the controllers'
+kernels on first use) moves the deadline back by as much: a first run is no hang.
 """
 
 from __future__ import annotations
@@ -16,6 +18,8 @@ import threading
 import time
 from collections.abc import Callable
 from typing import Any
+
+from navsim._jit import compile_seconds, compiling
 
 HARD_EXIT_GRACE = 10.0  # [s] after the wall-time limit before a stuck worker process exits
 HARD_EXIT_STATUS = 70  # exit status of a worker process ended by the watchdog
@@ -38,7 +42,8 @@ class _Watchdog:
 
     def __init__(self) -> None:
         self.cond = threading.Condition()
-        self.job: tuple[int, int, float, float] | None = None  # token, thread id, deadline, grace
+        # token, thread id, deadline, grace, the compile clock when armed, seconds granted for it
+        self.job: tuple[int, int, float, float, float, float] | None = None
         self.token = 0
         self.thread: threading.Thread | None = None
 
@@ -51,7 +56,8 @@ class _Watchdog:
                 )
                 self.thread.start()
             self.token += 1
-            self.job = (self.token, threading.get_ident(), time.monotonic() + limit, grace)
+            start = time.monotonic() + limit
+            self.job = (self.token, threading.get_ident(), start, grace, compile_seconds(), 0.0)
             self.cond.notify()
             return self.token
 
@@ -68,10 +74,15 @@ class _Watchdog:
             with self.cond:
                 while self.job is None:
                     self.cond.wait()
-                token, tid, deadline, grace = self.job
+                token, tid, deadline, grace, jit0, granted = self.job
                 left = deadline - time.monotonic()
                 if left > 0:
                     self.cond.wait(left)
+                    continue
+                owed = compile_seconds() - jit0 - granted  # compiling since the last look
+                if owed > 0.0 or compiling():
+                    later = deadline + max(owed, 0.0) + (0.1 if compiling() else 0.0)
+                    self.job = (token, tid, later, grace, jit0, granted + max(owed, 0.0))
                     continue
                 _async_raise(tid, EpisodeTimeout)
                 # keep the job armed: if the thread does not come back, end the process

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from navsim._jit import compile_seconds
 from navsim.control import Command, Observation
 from navsim.episode.loop import Episode
 from navsim.episode.termination import termination_reason
@@ -93,7 +94,8 @@ def run_episode(
         params: controller parameters when ``controller`` is a name.
         record_physics: also record poses at every physics step (for the collision oracle).
         observer: optional watcher, e.g. ``navsim.render.video.VideoRecorder``.
-        max_wall_time: end the episode as an error after this many wall-clock seconds [s].
+        max_wall_time: end the episode as an error after this many wall-clock seconds [s]
+            (numba compiling its or the controller's kernels on first use not counted).
 
     Returns:
         The :class:`EpisodeResult`; the same scenario, controller and seed give
@@ -128,13 +130,13 @@ def _loop(ep: Episode, controller: Any, max_wall_time: float | None) -> EpisodeR
     clock = _time.perf_counter
     observe, check, step_vw = ep.observe, ep.check, ep.step_vw  # looked up once: hot loop
     act = controller.act
-    t_start = clock()
+    t_start, jit_start = clock(), compile_seconds()
     while True:
         obs = observe()
         if check() is not None:
             return ep.finish()
         if ep.compiled_loop_ready():
-            return _compiled_loop(ep, act, obs, max_wall_time, t_start)
+            return _compiled_loop(ep, act, obs, max_wall_time, t_start, jit_start)
         t0 = clock()
         try:
             cmd = act(obs)
@@ -144,11 +146,17 @@ def _loop(ep: Episode, controller: Any, max_wall_time: float | None) -> EpisodeR
         if isinstance(ended, EpisodeResult):
             return ended
         if ended is None and max_wall_time is not None and clock() - t_start > max_wall_time:
-            return _too_long(ep, max_wall_time)
+            if _past(max_wall_time, t_start, jit_start):
+                return _too_long(ep, max_wall_time)
 
 
-def _compiled_loop(
-    ep: Episode, act: Any, obs: Observation, max_wall_time: float | None, t_start: float
+def _compiled_loop(  # noqa: PLR0913
+    ep: Episode,
+    act: Any,
+    obs: Observation,
+    max_wall_time: float | None,
+    t_start: float,
+    jit_start: float,
 ) -> EpisodeResult:
     """:func:`_loop` with each period's Python flattened: act, one compiled call, observe.
 
@@ -223,8 +231,9 @@ def _compiled_loop(
             ep.observe()
             return ep.finish()
         if max_wall_time is not None and clock() - t_start > max_wall_time:
-            ep.observed(obs, last_min)  # the last observation, as the step-wise loop has it
-            return _too_long(ep, max_wall_time)
+            if _past(max_wall_time, t_start, jit_start):
+                ep.observed(obs, last_min)  # the last observation, as the step-wise loop has
+                return _too_long(ep, max_wall_time)
         if fresh:  # observe()'s observation, built without its checks
             obs, last_min = observation(ranges, shortest), shortest
         else:
@@ -282,6 +291,15 @@ def _apply(ep: Episode, cmd: Any, dt: float, step_vw: Any) -> Outcome | EpisodeR
 def _act_failed(ep: Episode, exc: Exception) -> EpisodeResult:
     msg = f"act() raised {type(exc).__name__}: {exc}"
     return ep.finish(Outcome.ERROR, f"{msg} at t={ep.time:.3f} s", msg)
+
+
+def _past(limit: float, t_start: float, jit_start: float) -> bool:
+    """True when the episode has run longer than ``limit`` [s] since ``t_start``.
+
+    The numba compilation since the compile clock read ``jit_start`` is left out
+    (:mod:`navsim._jit`): a kernel compiled on first use is no hung controller.
+    """
+    return _time.perf_counter() - t_start - (compile_seconds() - jit_start) > limit
 
 
 def _too_long(ep: Episode, max_wall_time: float) -> EpisodeResult:
