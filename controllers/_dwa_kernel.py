@@ -16,6 +16,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
+
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def dwa_arc_pseudo(  # noqa: PLR0913

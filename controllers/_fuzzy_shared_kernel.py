@@ -14,6 +14,10 @@ import math
 
 import numba
 
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
+
 HALF_PI = 0.5 * math.pi
 
 

@@ -16,6 +16,9 @@ import numba
 import numpy as np
 
 from controllers._fuzzy_shared_kernel import merge_sorted, obstacle_clearance
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
 
 HALF_PI = 0.5 * math.pi
 TWO_PI = 2.0 * math.pi

@@ -18,6 +18,9 @@ import numpy as np
 
 from controllers._fuzzy_vfh_plus_step_kernel import step_kernel
 from controllers._fuzzy_vfh_plus_track_kernel import track_scan_kernel
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
 
 
 @numba.njit(cache=True, nogil=True)

@@ -35,6 +35,9 @@ from controllers._fuzzy_vfh_plus_kernel import (
     path_below,
     path_score,
 )
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
 
 # Slots of the configuration array (SteerConfig's fields, then the limits, the arc, the FIS).
 R_R, NEED, MARGIN, TIE, BY_TARGET, GUARD, GO_STRAIGHT, RAY_TO_GOAL, KEEP, AIM_MARGIN = range(10)

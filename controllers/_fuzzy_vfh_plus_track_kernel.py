@@ -19,6 +19,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
+
 
 @numba.njit(cache=True, nogil=True)
 def track_scan_kernel(  # noqa: PLR0913

@@ -20,6 +20,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
+
 POT_HIGH = 1.0e10
 COST_OBS = 254
 COST_NEUTRAL = 50

@@ -17,6 +17,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
+
 
 @numba.njit(cache=True, nogil=True)
 def potential_field_scan(  # noqa: PLR0913

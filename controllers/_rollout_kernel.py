@@ -19,6 +19,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("controllers")  # its numba caches true to the sources (navsim._jit)
+
 LETHAL = 254
 INSCRIBED = 253
 NO_INFORMATION = 255

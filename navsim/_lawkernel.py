@@ -16,6 +16,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("navsim")  # its numba caches true to the sources (navsim._jit)
+
 # The kinds of navsim.motion (repeated: this module imports nothing of the project).
 _CONSTANT, _SINUSOID, _BOUNCE, _PATROL, _STILL, _SEGMENT = 1, 2, 3, 4, 5, 6
 

@@ -30,8 +30,11 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
+from navsim._jit import fresh_caches
 from navsim._lawkernel import law_position
 from navsim._raykernel import cast_kernel
+
+fresh_caches("navsim")  # its numba caches true to the sources (navsim._jit)
 
 # ctx slots (navsim._pymunk.Stepper fills them)
 STEP, ANGLE, ANGVEL, SET, GET, SPACE, ROBOT, CONTROL = 0, 1, 2, 3, 4, 5, 6, 7

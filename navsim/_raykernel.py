@@ -19,6 +19,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("navsim")  # its numba caches true to the sources (navsim._jit)
+
 _EPS_ANGLE = 1e-9  # [rad] widening of each circle's angular window (never drops a hit)
 _BLOCK = 8  # rays whose directions a lazy scan computes together, when a circle tests one
 # A lazy scan costs a flag check per circle window, an eager one a cos and a sin per ray: a
@@ -87,7 +91,8 @@ def _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, i
     n = rel.shape[0]
     i0, i1, j0, j1, every = cells
     nc = circles.shape[1]
-    dx, dy = np.empty(n), np.empty(n)
+    # (NaN until computed in a lazy scan: a direction it missed could never hit anything)
+    dx, dy = (np.full(n, np.nan), np.full(n, np.nan)) if lazy else (np.empty(n), np.empty(n))
     known = np.zeros(n // _BLOCK + 1 if lazy else 0, np.bool_)  # a flag per block
     if not lazy:
         for k in range(n):
@@ -215,7 +220,7 @@ def _directions(lo, hi, wrap, rays):  # type: ignore[no-untyped-def]
         k = kk % n if wrap else kk
         b = k // _BLOCK
         _block(b, rays)
-        kk += b * _BLOCK + _BLOCK - k  # the next block's first ray
+        kk += min(b * _BLOCK + _BLOCK, n) - k  # the next block's first ray (ray 0 after n - 1)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

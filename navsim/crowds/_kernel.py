@@ -21,6 +21,10 @@ import math
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
+
+fresh_caches("navsim")  # its numba caches true to the sources (navsim._jit)
+
 
 @numba.njit(cache=True, nogil=True)
 def world_velocity_kernel(relative: np.ndarray, heading: np.ndarray, top: np.ndarray) -> np.ndarray:

@@ -23,6 +23,7 @@ from typing import Any
 import numba
 import numpy as np
 
+from navsim._jit import fresh_caches
 from navsim._physkernel import DESCRIPTOR, f64_1d, f64_2d, period
 from navsim.episode.state import (
     APPLIED_V,
@@ -47,6 +48,8 @@ from navsim.episode.state import (
     WHEEL_BASE,
 )
 from navsim.episode.termination import GOAL, IDLE_TIMEOUT, RUNNING, STUCK, TIMEOUT
+
+fresh_caches("navsim")  # its numba caches true to the sources (navsim._jit)
 
 _STATE = [name for name, _, _ in DESCRIPTOR].index("out")  # the world's state array
 _TWO_PI = 2.0 * math.pi

@@ -90,3 +90,56 @@ def test_run_episode_leaves_compilation_out_of_the_limit(compiling):
     else:
         assert r.outcome is navsim.Outcome.ERROR
         assert "exceeded the wall-time limit of 0.3 s" in r.reason
+
+
+# ----------------------------------------------------------------------- fresh caches
+def _package(tmp_path: Any, name: str) -> Any:
+    """A package with a kernel module that imports a constant from another module."""
+    import importlib
+    import sys
+
+    root = tmp_path / name
+    (root / "__pycache__").mkdir(parents=True)
+    (root / "__init__.py").write_text("")
+    (root / "consts.py").write_text("SCALE = 2.0\n")
+    (root / "other.py").write_text("X = 1\n")
+    (root / "_scale_kernel.py").write_text(f"from {name}.consts import SCALE\n")
+    sys.path.insert(0, str(tmp_path))
+    importlib.invalidate_caches()
+    importlib.import_module(name)
+    return root
+
+
+def _cached(root: Any) -> Any:
+    """Plant a numba cache file, as numba writes them."""
+    f = root / "__pycache__" / "_scale_kernel.scale-3.py311.nbi"
+    f.write_text("index")
+    return f
+
+
+def test_fresh_caches_deletes_the_cache_when_a_kernel_or_what_it_imports_changes(
+    tmp_path, monkeypatch
+):
+    import os
+
+    root = _package(tmp_path, "jitpkg")
+    assert {p.name for p in _jit.kernel_sources("jitpkg")} == {"_scale_kernel.py", "consts.py"}
+
+    def check() -> None:  # as a new process would
+        monkeypatch.setattr(_jit, "_FRESH", set())
+        _jit.fresh_caches("jitpkg")
+
+    planted = _cached(root)
+    check()  # no stamp yet: whatever was cached may be stale
+    assert not planted.exists() and (root / "__pycache__" / _jit.STAMP).is_file()
+    planted = _cached(root)
+    check()  # nothing changed: kept
+    assert planted.exists()
+    (root / "other.py").write_text("X = 22\n")  # no kernel imports it: kept
+    check()
+    assert planted.exists()
+    consts = root / "consts.py"
+    consts.write_text("SCALE = 3.0\n")  # a constant compiled into the kernel changed
+    os.utime(consts, ns=(1, 1))
+    check()
+    assert not planted.exists()

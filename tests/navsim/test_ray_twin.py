@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -25,6 +26,14 @@ SENSORS = {
     for name in ("khepera", "jackal")
 }
 SCALE = {"khepera": 0.1, "jackal": 8.0}  # [m] size of the scenes: about one sensor range
+# beam counts that are no multiple of the kernel's block of 8 rays, over the full circle (the
+# window wraps past the last ray) and over part of it (the crowd scenarios' 180 rays, ...)
+ODD = {
+    f"{beams} over {fov}": RangeSensor(
+        SensorSpec(beams=beams, fov=fov, max_range=6.0), np.random.default_rng(0)
+    )
+    for beams, fov in ((180, 2 * math.pi), (100, 2 * math.pi), (37, 2 * math.pi), (45, 3.0))
+}
 EXAMPLES = 150
 
 
@@ -110,9 +119,9 @@ def test_random_scenes(profile: str, data: st.DataObject) -> None:
     assert_twins_equal(geom, SENSORS[profile], pose_near(data, scale))
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=80, deadline=None)
 @given(
-    profile=st.sampled_from(sorted(SENSORS)),
+    profile=st.sampled_from(sorted(SENSORS) + sorted(ODD)),
     count=st.sampled_from([3, 30, 250]),
     walls=st.booleans(),
     data=st.data(),
@@ -123,15 +132,33 @@ def test_sparse_and_dense_scenes(
     # the kernel computes the rays' directions lazily when it looks at fewer than one circle
     # per 4 rays, else all first (navsim._raykernel._LAZY): 3, 30 and 250 circles in reach
     # put the 72 and the 720 rays on both sides of the rule; walls make a lazy scan compute
-    # every direction at the first one in reach
-    scale = SCALE[profile]
+    # every direction at the first one in reach; odd beam counts end on a partial block
+    sensor = SENSORS.get(profile) or ODD[profile]
+    scale = SCALE.get(profile, 6.0)
     rng = np.random.default_rng(data.draw(st.integers(0, 2**32 - 1)))
     xy = rng.uniform(-scale, scale, (count, 2))
     radii = rng.uniform(0.005, 0.05, count) * scale
     shapes: list[tuple] = [("circle", x, y, r) for (x, y), r in zip(xy, radii, strict=True)]
     if walls:
         shapes += [("wall", -scale, -0.5 * scale, scale, -0.4 * scale)]
-    assert_twins_equal(geometry(shapes), SENSORS[profile], pose_near(data, 0.5 * scale))
+    assert_twins_equal(geometry(shapes), sensor, pose_near(data, 0.5 * scale))
+
+
+@pytest.mark.parametrize("profile", sorted(ODD))
+@pytest.mark.parametrize("heading", [0.0, 1.0, -2.5])
+def test_a_circle_on_the_seam_of_an_odd_number_of_rays(profile: str, heading: float) -> None:
+    # the window of a circle behind the robot wraps from the last ray to the first; with a
+    # beam count no multiple of 8 the last block of directions is partial, and the first
+    # rays after the seam must still be computed (a lazy scan once skipped them)
+    sensor = ODD[profile]
+    first, last = sensor.angles[0], sensor.angles[-1]
+    seam = heading + 0.5 * (first + last + (2 * math.pi if sensor.spec.fov > 6.28 else 0.0))
+    geom = geometry([("circle", math.cos(seam), math.sin(seam), 0.2)])
+    pose = Pose(0.0, 0.0, heading)
+    assert_twins_equal(geom, sensor, pose)
+    ranges = cast_rays(geom, 0.0, 0.0, heading, sensor.angles, 6.0, sensor.uniform)
+    if sensor.spec.fov > 6.28:  # the rays either side of the seam see the circle
+        assert ranges[0] < 1.0 and ranges[-1] < 1.0
 
 
 @settings(max_examples=20, deadline=None)
