@@ -26,9 +26,10 @@ fresh_caches("navsim")  # its numba caches true to the sources (navsim._jit)
 _EPS_ANGLE = 1e-9  # [rad] widening of each circle's angular window (never drops a hit)
 _BLOCK = 8  # rays whose directions a lazy scan computes together, when a circle tests one
 # A lazy scan costs a flag check per circle window, an eager one a cos and a sin per ray: a
-# scan is lazy when it has fewer than one candidate circle per _LAZY rays (a choice; measured
-# when it was made, in one process: lazy takes 0.64-0.77 of the eager time on 72 beams among
-# 20 discs, and 1.3 times it on BARN's 720 beams among 237 cylinders, where the rule picks eager)
+# scan is lazy when no segment may be in reach (a segment tests every ray) and it has fewer
+# than one candidate circle per _LAZY rays (a choice; measured when it was made, in one
+# process: lazy took 0.77 of the eager time on 72 beams among 20 discs, 1.3 times it on
+# BARN's 720 beams among 237 cylinders and on clutter's walls, where the rule picks eager)
 _LAZY = 4
 _TWO_PI = 2.0 * math.pi
 
@@ -78,11 +79,26 @@ def cast_kernel(  # noqa: PLR0913
     # the rays' directions, as the twin's ray_directions computes them: all of them first, or
     # (a sparse scan) each block of them when a circle first tests one of its rays; each
     # case compiled on its own (one body with a run-time switch is slower in both)
-    if _LAZY * _candidates(index, cells, circles.shape[1]) < n:
-        return _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments,
-                      index, seen, out, cells, True)  # fmt: skip
+    near_circles, near_segments = _candidates(index, cells, circles.shape[1], segments.shape[1])
+    if near_segments == 0 and _LAZY * near_circles < n:
+        return _lazy_sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments,
+                           index, seen, out, cells)  # fmt: skip
+    return _eager_sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments,
+                        index, seen, out, cells)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def _eager_sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, index, seen, out, cells):  # type: ignore[no-untyped-def]  # noqa: PLR0913  # fmt: skip
+    """:func:`_sweep` computing every direction first (compiled on its own)."""
     return _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, index,
                   seen, out, cells, False)  # fmt: skip
+
+
+@numba.njit(cache=True, nogil=True)
+def _lazy_sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, index, seen, out, cells):  # type: ignore[no-untyped-def]  # noqa: PLR0913  # fmt: skip
+    """:func:`_sweep` computing the directions by blocks as circles test them."""
+    return _sweep(ox, oy, heading, rel, max_range, a0, step, mode, circles, segments, index,
+                  seen, out, cells, True)  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
@@ -149,17 +165,18 @@ def _cell_range(box, index, ox, oy, reach):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _candidates(index, cells, nc):  # type: ignore[no-untyped-def]
-    """How many circles the scan will look at (a circle in several cells counts in each)."""
+def _candidates(index, cells, nc, ns):  # type: ignore[no-untyped-def]
+    """How many circles and segments the scan will look at (in several cells: counted in each)."""
     i0, i1, j0, j1, every = cells
     if every:
-        return nc
-    total = index[_N_MCIRCLES]
+        return nc, ns
+    circles, segments = index[_N_MCIRCLES], index[_N_MSEGMENTS]
     for cj in range(j0, j1 + 1):
         for ci in range(i0, i1 + 1):
             c = cj * index[_NX] + ci
-            total += index[index[_C_START] + c + 1] - index[index[_C_START] + c]
-    return total
+            circles += index[index[_C_START] + c + 1] - index[index[_C_START] + c]
+            segments += index[index[_S_START] + c + 1] - index[index[_S_START] + c]
+    return circles, segments
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
