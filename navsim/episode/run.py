@@ -151,24 +151,18 @@ def _loop(ep: Episode, controller: Any, max_wall_time: float | None) -> EpisodeR
 
 
 def _compiled_loop(  # noqa: PLR0913
-    ep: Episode,
-    act: Any,
-    obs: Observation,
-    max_wall_time: float | None,
-    t_start: float,
+    ep: Episode, act: Any, obs: Observation, max_wall_time: float | None, t_start: float,
     jit_start: float,
-) -> EpisodeResult:
+) -> EpisodeResult:  # fmt: skip
     """:func:`_loop` with each period's Python flattened: act, one compiled call, observe.
 
-    The same periods as the step-wise loop, whose layers (the episode's observe, check and
-    step, the world's compiled-call wrapper) cost as much as a simple controller: here the
-    controller, :func:`navsim.episode._kernel.control_period` (which also checks the rule at
-    the new state) and the world's observation follow one another, the kernel called as
-    :meth:`navsim.world.World.advance_compiled` calls it and the world's counters moved as it
-    moves them (its private fields, on purpose). Starts from ``obs``, observed and checked,
-    once :meth:`Episode.compiled_loop_ready` holds (it then holds to the end);
-    ``tests/navsim/test_episode_kernel.py`` compares its episodes with the step-wise loop's
-    bit for bit.
+    The same periods as the step-wise loop, without its layers (they cost as much as a simple
+    controller): the controller, :func:`navsim.episode._kernel.control_period` (the rule at
+    the new state included) called as :meth:`navsim.world.World.advance_compiled` calls it,
+    the world's counters moved as it moves them (its private fields, on purpose), and
+    :meth:`navsim.world.World.observation`. One hot loop, kept whole. Starts from ``obs``,
+    observed and checked, once :meth:`Episode.compiled_loop_ready` holds (then to the end);
+    ``tests/navsim/test_episode_kernel.py`` compares it with the step-wise loop bit for bit.
     """
     clock = _time.perf_counter
     world, rec, lim, e, h = ep.world, ep.recorder, ep.scenario.limits, ep.state_array(), ep.world.h
