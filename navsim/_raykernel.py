@@ -204,15 +204,13 @@ def _circle(j, ox, oy, max_range, a0, step, mode, circles, rays, out):  # type: 
 
 @numba.njit(cache=True, nogil=True, inline="always")
 def _segment(s, ox, oy, max_range, segments, rays, out):  # type: ignore[no-untyped-def]
-    """Every ray against segment ``s``."""
+    """Every ray against segment ``s`` (an eager scan's: a lazy one has no segment in reach)."""
     ax = segments[0, s]
     ay = segments[1, s]
     ex = segments[2, s] - ax
     ey = segments[3, s] - ay
     if _segment_in_reach(ax, ay, ex, ey, ox, oy, max_range):
         nx, ny, one_sided = segments[4, s], segments[5, s], segments[6, s] != 0.0
-        if rays[5]:
-            _all_directions(rays)
         _segment_hits(ax - ox, ay - oy, ex, ey, nx, ny, one_sided, rays[2], rays[3], out)
 
 
@@ -238,13 +236,6 @@ def _directions(lo, hi, wrap, rays):  # type: ignore[no-untyped-def]
         b = k // _BLOCK
         _block(b, rays)
         kk += min(b * _BLOCK + _BLOCK, n) - k  # the next block's first ray (ray 0 after n - 1)
-
-
-@numba.njit(cache=True, nogil=True, inline="always")
-def _all_directions(rays):  # type: ignore[no-untyped-def]
-    """The directions of every ray (an eager scan; a segment tests them all)."""
-    for b in range(rays[4].shape[0]):
-        _block(b, rays)
 
 
 @numba.njit(cache=True, nogil=True, inline="always")

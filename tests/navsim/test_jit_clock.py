@@ -59,14 +59,17 @@ def _spec() -> navsim.ScenarioSpec:
 
 def test_the_clock_counts_a_compilation_once_even_nested():
     before = _jit.compile_seconds()
+    t0 = time.perf_counter()
     with event.trigger_event("numba:compile", data={}):
         assert _jit.compiling()
         with event.trigger_event("numba:compile", data={}):
             _busy(0.05)
         _busy(0.05)
+    outer = time.perf_counter() - t0
     spent = _jit.compile_seconds() - before
     assert not _jit.compiling()
-    assert 0.1 <= spent < 0.1 + 0.05  # the outer one only (not 0.15)
+    # the outer compilation only: counting the nested one too would give outer + 0.05
+    assert 0.1 <= spent <= outer
 
 
 def test_a_real_compilation_is_counted():

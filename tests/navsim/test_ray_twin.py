@@ -131,8 +131,8 @@ def test_sparse_and_dense_scenes(
 ) -> None:
     # the kernel computes the rays' directions lazily when it looks at fewer than one circle
     # per 4 rays, else all first (navsim._raykernel._LAZY): 3, 30 and 250 circles in reach
-    # put the 72 and the 720 rays on both sides of the rule; walls make a lazy scan compute
-    # every direction at the first one in reach; odd beam counts end on a partial block
+    # put the 72 and the 720 rays on both sides of the rule; a wall in reach makes the scan
+    # eager; odd beam counts end on a partial block
     sensor = SENSORS.get(profile) or ODD[profile]
     scale = SCALE.get(profile, 6.0)
     rng = np.random.default_rng(data.draw(st.integers(0, 2**32 - 1)))
