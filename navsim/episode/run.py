@@ -171,8 +171,7 @@ def _compiled_loop(  # noqa: PLR0913
     if log.python_post_solve_on and c.stepper.compiled_contacts:
         log.python_post_solve(False)  # the kernel adds the contact sums (no Python step follows)
     beams = c.beams
-    observe, call, scan = world.observe, kernel, beams > 0
-    isfinite, proxy = math.isfinite, MappingProxyType
+    observe, plain, call, scan = world.observe, _plain, kernel, beams > 0
     # after a compiled period, World.observation builds the observation from the scan the
     # kernel wrote (world without a disc detector; with a range sensor, a compiled scan)
     fast = world.detector is None and (beams > 0 or sensor is None)
@@ -187,10 +186,8 @@ def _compiled_loop(  # noqa: PLR0913
             ep.observed(obs, last_min)
             return _act_failed(ep, exc)
         dt = clock() - t0
-        # _plain(cmd), spelled out (a call less per period)
-        if (type(cmd) is Command and type(v := cmd.v) is float and type(w := cmd.w) is float
-                and isfinite(v) and isfinite(w) and type(cmd.diagnostics) is proxy):  # fmt: skip
-            k = rec.rows
+        if plain(cmd):
+            v, w, k = cmd.v, cmd.w, rec.rows
             if k >= rec.room:
                 rec.make_room()
             if external:
